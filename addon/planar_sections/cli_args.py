@@ -1,0 +1,101 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Command-line arguments of ``bin/planar-sections`` (bpy-free).
+
+One sub-command per job; ``slice`` today, later ``generate``, ``sheets``, ``physics``, ``import``,
+``scanimation``, ``polypostor``: each adds a sub-parser in :func:`build_parser` and a handler in
+cli.py's ``COMMANDS``.
+"""
+
+import argparse
+import math
+import os
+
+MESH_FORMATS = (".obj", ".ply", ".stl", ".off")
+MODEL_FORMATS = MESH_FORMATS + (".blend",)
+STYLES = ("stacked", "xyz", "radial")
+
+
+class CliError(Exception):
+    """Bad input: printed as one line ``planar-sections: error: <message>``; exit status 2 for
+    bad arguments, 1 for anything else."""
+
+    def __init__(self, message, status=1):
+        super().__init__(message)
+        self.status = status
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):
+        raise CliError(f"{message} (see '{self.prog} --help')", status=2)
+
+
+def _positive_float(text):
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: '{text}'") from None
+    if not math.isfinite(value) or value <= 0.0:
+        raise argparse.ArgumentTypeError(f"must be a positive number, got '{text}'")
+    return value
+
+
+def _positive_int(text):
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a whole number: '{text}'") from None
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"must be at least 1, got '{text}'")
+    return value
+
+
+def _axis(text):
+    value = text.upper()
+    if value not in ("X", "Y", "Z"):
+        raise argparse.ArgumentTypeError(f"must be X, Y or Z, got '{text}'")
+    return value
+
+
+def build_parser():
+    parser = _Parser(
+        prog="planar-sections",
+        description="Planar Sections from the command line: each command runs the Blender "
+                    "add-on's own code in headless Blender and writes a JSON report.")
+    parser.add_argument("--verbose", action="store_true",
+                        help="show Blender's own output (hidden by default)")
+    commands = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+
+    slice_ = commands.add_parser(
+        "slice", help="slice a model into regular sections",
+        description="Slice MODEL into regular sections; writes OUT/sections.blend and OUT/report.json.")
+    slice_.add_argument("model", metavar="MODEL",
+                        help="a mesh file (.obj .ply .stl .off) or a .blend (see --object)")
+    slice_.add_argument("--style", choices=STYLES, required=True,
+                        help="stacked: parallel along --axis; xyz: parallel along X, Y and Z; "
+                             "radial: rotating around --axis")
+    amount = slice_.add_mutually_exclusive_group(required=True)
+    amount.add_argument("--count", type=_positive_int, help="number of sections (per axis for xyz)")
+    amount.add_argument("--spacing", type=_positive_float,
+                        help="distance between sections in model units (degrees for radial)")
+    slice_.add_argument("--axis", type=_axis, default="Z", help="X, Y or Z (default Z)")
+    slice_.add_argument("--thickness", type=_positive_float, required=True,
+                        help="material thickness in model units")
+    slice_.add_argument("--out", required=True, metavar="DIR", help="output folder (created)")
+    slice_.add_argument("--object", metavar="NAME",
+                        help="the mesh object to slice in a .blend (optional if it has one mesh)")
+    slice_.add_argument("--verbose", action="store_true", default=argparse.SUPPRESS,
+                        help=argparse.SUPPRESS)
+    return parser
+
+
+def parse(argv):
+    """Parsed arguments; raises CliError for anything invalid (argparse's own --help exits 0)."""
+    args = build_parser().parse_args(argv)
+    if args.command == "slice":
+        extension = os.path.splitext(args.model)[1].lower()
+        if extension not in MODEL_FORMATS:
+            raise CliError(f"unsupported model format '{extension or args.model}' "
+                           f"(use {', '.join(MODEL_FORMATS)})", status=2)
+        if args.object is not None and extension != ".blend":
+            raise CliError("--object only applies to a .blend model", status=2)
+    return args
