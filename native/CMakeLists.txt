@@ -1,0 +1,56 @@
+# The C++ core: knows nothing of Python or Blender. CGAL stays inside src/*.cpp.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(Threads REQUIRED)
+
+add_library(planar_sections_core STATIC
+  src/errors.cpp
+  src/mesh/mesh.cpp
+  src/mesh/mesh_io.cpp
+  src/planes/plane.cpp
+  src/planes/regular_planes.cpp
+  src/sections/polygon.cpp
+  src/sections/build_section.cpp
+  src/sections/triangle_tree.cpp
+  src/sections/plane_mesh_intersection.cpp
+  src/sections/contour_chaining.cpp
+  src/sections/contour_nesting.cpp
+  src/sections/triangulate_section.cpp
+  src/sections/extrude_section.cpp
+  src/sections/slicer.cpp
+)
+target_include_directories(planar_sections_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(planar_sections_core PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL Threads::Threads)
+target_compile_options(planar_sections_core PRIVATE -Wall -Wextra)
+
+if(PS_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  add_executable(planar_sections_tests
+    tests/test_main_helpers.cpp
+    tests/mesh/test_mesh.cpp
+    tests/mesh/test_mesh_io.cpp
+    tests/planes/test_plane.cpp
+    tests/planes/test_regular_planes.cpp
+    tests/sections/test_slicer.cpp
+    tests/sections/test_contour_nesting.cpp
+    tests/sections/test_extrude_section.cpp
+  )
+  target_link_libraries(planar_sections_tests PRIVATE planar_sections_core GTest::gtest GTest::gtest_main)
+  target_compile_definitions(planar_sections_tests PRIVATE
+    PS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  include(GoogleTest)
+  gtest_discover_tests(planar_sections_tests DISCOVERY_TIMEOUT 60)
+endif()
+
+if(PS_BUILD_PYTHON)
+  # Blender 3.4 on Debian 12 runs the system Python 3.11: build against it, not a pyenv.
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python the module is built for")
+  find_package(Python 3.11 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG REQUIRED)
+  pybind11_add_module(_core MODULE python/module.cpp)
+  target_link_libraries(_core PRIVATE planar_sections_core)
+  set(PS_ADDON_DIR ${PROJECT_SOURCE_DIR}/addon/planar_sections)
+  set_target_properties(_core PROPERTIES
+    LIBRARY_OUTPUT_DIRECTORY ${PS_ADDON_DIR}
+    LIBRARY_OUTPUT_DIRECTORY_RELEASE ${PS_ADDON_DIR})
+endif()

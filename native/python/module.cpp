@@ -1,0 +1,270 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The thin pybind11 layer of Planar Sections (docs/python-api.md): numpy arrays in and out,
+// option structs and enums, shape/dtype validation, the GIL released on long work and core
+// errors turned into planar_sections._core.Error. No algorithms here.
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <string>
+
+#include "planar_sections/errors.hpp"
+#include "planar_sections/mesh/mesh.hpp"
+#include "planar_sections/mesh/mesh_io.hpp"
+#include "planar_sections/planes/plane.hpp"
+#include "planar_sections/planes/regular_planes.hpp"
+#include "planar_sections/sections/section.hpp"
+#include "planar_sections/sections/slicer.hpp"
+
+namespace py = pybind11;
+using namespace planar_sections;
+
+namespace {
+
+std::string describe(const py::array& a) {
+  std::string shape = "(";
+  for (py::ssize_t i = 0; i < a.ndim(); ++i) {
+    shape += (i ? ", " : "") + std::to_string(a.shape(i));
+  }
+  if (a.ndim() == 1) shape += ",";
+  return std::string(py::str(a.dtype())) + " array of shape " + shape + ")";
+}
+
+// Checks dtype, shape (columns) and C-contiguity of an input array; no conversion, no copy.
+template <class T>
+py::array_t<T> checked(const py::handle& obj, const char* name, py::ssize_t cols) {
+  if (!py::isinstance<py::array>(obj)) {
+    throw py::type_error(std::string(name) + " must be a numpy array, got " +
+                         std::string(py::str(py::type::of(obj).attr("__name__"))));
+  }
+  auto a = py::reinterpret_borrow<py::array>(obj);
+  const char* want = std::is_same_v<T, double> ? "float64" : "int32";
+  if (!a.dtype().is(py::dtype::of<T>())) {
+    throw py::type_error(std::string(name) + " must be a " + want + " array, got " + describe(a));
+  }
+  if (a.ndim() != 2 || a.shape(1) != cols) {
+    throw py::value_error(std::string(name) + " must have shape (n, " + std::to_string(cols) +
+                          "), got " + describe(a));
+  }
+  if (!(a.flags() & py::array::c_style)) {
+    throw py::value_error(std::string(name) + " must be C-contiguous (use numpy.ascontiguousarray)");
+  }
+  return py::reinterpret_borrow<py::array_t<T>>(a);
+}
+
+Eigen::Vector3d vec3(const py::handle& obj, const char* name) {
+  auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(obj);
+  if (!a || a.size() != 3) throw py::value_error(std::string(name) + " must be 3 numbers");
+  return {a.data()[0], a.data()[1], a.data()[2]};
+}
+
+// A read-only numpy view of an Eigen row-major matrix owned by `owner` (zero-copy).
+template <class Matrix>
+py::array view(const Matrix& m, py::handle owner) {
+  using T = typename Matrix::Scalar;
+  py::array_t<T> a({static_cast<py::ssize_t>(m.rows()), static_cast<py::ssize_t>(m.cols())},
+                   {static_cast<py::ssize_t>(sizeof(T) * m.cols()), static_cast<py::ssize_t>(sizeof(T))},
+                   m.data(), owner);
+  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  return std::move(a);
+}
+
+py::array vec_array(const Eigen::Vector3d& v) {
+  py::array_t<double> a(3);
+  std::copy(v.data(), v.data() + 3, a.mutable_data());
+  return std::move(a);
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "Planar Sections core: plane-mesh slicing into planar sections (C++).";
+  m.attr("__version__") = "0.1.0";
+
+  py::enum_<ErrorCode>(m, "ErrorCode")
+      .value("EMPTY_MESH", ErrorCode::EmptyMesh)
+      .value("NON_FINITE", ErrorCode::NonFinite)
+      .value("INDEX_OUT_OF_RANGE", ErrorCode::IndexOutOfRange)
+      .value("INVALID_PLANE", ErrorCode::InvalidPlane)
+      .value("INVALID_ARGUMENT", ErrorCode::InvalidArgument)
+      .value("FILE_NOT_FOUND", ErrorCode::FileNotFound)
+      .value("PARSE_ERROR", ErrorCode::ParseError)
+      .value("UNSUPPORTED_FORMAT", ErrorCode::UnsupportedFormat);
+
+  static py::exception<Error> error_type(m, "Error", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const Error& e) {
+      py::object exc = py::reinterpret_borrow<py::object>(error_type.ptr())(e.what());
+      exc.attr("code") = py::cast(e.code());
+      PyErr_SetObject(error_type.ptr(), exc.ptr());
+    }
+  });
+
+  // Mesh ------------------------------------------------------------------------------------
+  py::class_<Mesh, std::shared_ptr<Mesh>>(m, "Mesh",
+      "Triangle mesh: vertices (n,3) float64 and triangles (m,3) int32, validated and copied once.")
+      .def(py::init([](py::object vertices, py::object triangles) {
+             auto v = checked<double>(vertices, "vertices", 3);
+             auto t = checked<std::int32_t>(triangles, "triangles", 3);
+             auto mesh = std::make_shared<Mesh>();
+             mesh->vertices = Eigen::Map<const Vertices>(v.data(), v.shape(0), 3);
+             mesh->triangles = Eigen::Map<const Triangles>(t.data(), t.shape(0), 3);
+             validate_mesh(*mesh);
+             return mesh;
+           }),
+           py::arg("vertices"), py::arg("triangles"))
+      .def_property_readonly("vertices", [](py::object self) {
+        return view(self.cast<const Mesh&>().vertices, self);
+      })
+      .def_property_readonly("triangles", [](py::object self) {
+        return view(self.cast<const Mesh&>().triangles, self);
+      })
+      .def_property_readonly("num_vertices", [](const Mesh& m) { return m.vertices.rows(); })
+      .def_property_readonly("num_triangles", [](const Mesh& m) { return m.triangles.rows(); })
+      .def("bounds", [](const Mesh& m) {
+        const Bounds b = mesh_bounds(m);
+        return py::make_tuple(vec_array(b.min), vec_array(b.max));
+      }, "(min, max) corners of the axis-aligned bounding box.");
+
+  m.def("read_mesh", [](const std::string& path) {
+        py::gil_scoped_release release;
+        return std::make_shared<Mesh>(read_mesh(path));
+      }, py::arg("path"), "Reads an .obj, .ply, .stl or .off file (n-gons fan-triangulated).");
+
+  // Plane -----------------------------------------------------------------------------------
+  py::class_<Plane>(m, "Plane", "A plane with its own frame: origin, unit normal, in-plane axes.")
+      .def(py::init([](py::object origin, py::object normal, py::object x_axis) {
+             if (x_axis.is_none()) return Plane::from_normal(vec3(origin, "origin"), vec3(normal, "normal"));
+             return Plane::from_axes(vec3(origin, "origin"), vec3(normal, "normal"), vec3(x_axis, "x_axis"));
+           }),
+           py::arg("origin"), py::arg("normal"), py::arg("x_axis") = py::none())
+      .def_static("from_matrix", [](const Eigen::Matrix4d& mat) { return Plane::from_matrix(mat); },
+                  py::arg("matrix"))
+      .def_property_readonly("origin", [](const Plane& p) { return vec_array(p.origin); })
+      .def_property_readonly("normal", [](const Plane& p) { return vec_array(p.normal); })
+      .def_property_readonly("x_axis", [](const Plane& p) { return vec_array(p.x_axis); })
+      .def_property_readonly("y_axis", [](const Plane& p) { return vec_array(p.y_axis); })
+      .def("matrix", &Plane::matrix, "4x4 frame: columns x_axis, y_axis, normal, origin.")
+      .def("signed_distance", [](const Plane& p, py::object q) { return p.signed_distance(vec3(q, "point")); })
+      .def("to_local", [](const Plane& p, py::object pts) {
+        auto a = checked<double>(pts, "points", 3);
+        Eigen::Map<const Vertices> in(a.data(), a.shape(0), 3);
+        Vertices out(in.rows(), 3);
+        for (Eigen::Index i = 0; i < in.rows(); ++i) {
+          const Eigen::Vector3d q = in.row(i).transpose() - p.origin;
+          out.row(i) << q.dot(p.x_axis), q.dot(p.y_axis), q.dot(p.normal);
+        }
+        return out;
+      }, py::arg("points"), "World points (k,3) to the plane's local frame (x, y, distance).")
+      .def("to_world", [](const Plane& p, py::object pts) {
+        auto arr = py::reinterpret_borrow<py::array>(pts);
+        const py::ssize_t cols = (py::isinstance<py::array>(pts) && arr.ndim() == 2) ? arr.shape(1) : 0;
+        auto a = checked<double>(pts, "points", cols == 2 ? 2 : 3);
+        Vertices out(a.shape(0), 3);
+        for (py::ssize_t i = 0; i < a.shape(0); ++i) {
+          const double* r = a.data() + i * a.shape(1);
+          const double z = a.shape(1) == 3 ? r[2] : 0.0;
+          out.row(i) = (p.origin + r[0] * p.x_axis + r[1] * p.y_axis + z * p.normal).transpose();
+        }
+        return out;
+      }, py::arg("points"), "Plane-frame points (k,2) or (k,3) to world coordinates.")
+      .def("__repr__", [](const Plane& p) {
+        return "Plane(origin=(" + std::to_string(p.origin.x()) + ", " + std::to_string(p.origin.y()) +
+               ", " + std::to_string(p.origin.z()) + "), normal=(" + std::to_string(p.normal.x()) +
+               ", " + std::to_string(p.normal.y()) + ", " + std::to_string(p.normal.z()) + "))";
+      });
+
+  // Regular styles --------------------------------------------------------------------------
+  py::enum_<Style>(m, "Style")
+      .value("STACKED", Style::Stacked)
+      .value("XYZ", Style::XYZ)
+      .value("RADIAL", Style::Radial);
+  m.def("regular_planes",
+        [](Style style, py::object bmin, py::object bmax, int count, double spacing, int axis,
+           py::object center) {
+          RegularPlanesOptions o;
+          o.style = style;
+          o.count = count;
+          o.spacing = spacing;
+          o.axis = axis;
+          if (!center.is_none()) o.center = vec3(center, "center");
+          Bounds b;
+          b.min = vec3(bmin, "bounds_min");
+          b.max = vec3(bmax, "bounds_max");
+          return regular_planes(o, b);
+        },
+        py::arg("style"), py::arg("bounds_min"), py::arg("bounds_max"), py::kw_only(),
+        py::arg("count") = 0, py::arg("spacing") = 0.0, py::arg("axis") = 2,
+        py::arg("center") = py::none(),
+        "Planes of a regular style (stacked, XYZ, radial) over the given bounds.");
+
+  // Sections --------------------------------------------------------------------------------
+  py::class_<SectionOptions>(m, "SectionOptions")
+      .def(py::init<>())
+      .def_readwrite("thickness", &SectionOptions::thickness)
+      .def_readwrite("build_solid", &SectionOptions::build_solid);
+  py::class_<SliceOptions, SectionOptions>(m, "SliceOptions")
+      .def(py::init<>())
+      .def_readwrite("close_open_chains", &SliceOptions::close_open_chains)
+      .def_readwrite("link_tolerance", &SliceOptions::link_tolerance)
+      .def_readwrite("threads", &SliceOptions::threads);
+
+  py::class_<Contour>(m, "Contour", "A closed contour in its plane's (x_axis, y_axis) frame.")
+      .def_property_readonly("points", [](py::object self) { return view(self.cast<const Contour&>().points, self); })
+      .def_readonly("is_hole", &Contour::is_hole)
+      .def_readonly("depth", &Contour::depth)
+      .def_readonly("parent", &Contour::parent)
+      .def_readonly("was_open", &Contour::was_open)
+      .def_readonly("area", &Contour::area);
+
+  py::class_<Section>(m, "Section")
+      .def_readonly("plane", &Section::plane)
+      .def_readonly("contours", &Section::contours, py::return_value_policy::reference_internal)
+      .def_readonly("area", &Section::area)
+      .def_readonly("num_outer", &Section::num_outer)
+      .def_readonly("num_holes", &Section::num_holes)
+      .def_readonly("has_closed_chains", &Section::has_closed_chains)
+      .def_property_readonly("empty", &Section::empty)
+      .def_property_readonly("solid_vertices", [](py::object self) { return view(self.cast<const Section&>().solid.vertices, self); })
+      .def_property_readonly("solid_triangles", [](py::object self) { return view(self.cast<const Section&>().solid.triangles, self); })
+      .def_property_readonly("fill_vertices", [](py::object self) { return view(self.cast<const Section&>().fill.vertices, self); })
+      .def_property_readonly("fill_triangles", [](py::object self) { return view(self.cast<const Section&>().fill.triangles, self); });
+
+  m.def("build_section",
+        [](const Plane& plane, py::list rings, const SectionOptions& options) {
+          std::vector<Polygon2> polys;
+          for (const auto& r : rings) {
+            auto a = checked<double>(r, "ring", 2);
+            polys.emplace_back(Eigen::Map<const Polygon2>(a.data(), a.shape(0), 2));
+          }
+          py::gil_scoped_release release;
+          return build_section(plane, std::move(polys), {}, options);
+        },
+        py::arg("plane"), py::arg("rings"), py::arg("options") = SectionOptions(),
+        "A section from closed rings (k,2) in the plane's frame: nesting, triangulation, solid.");
+
+  py::class_<Slicer, std::shared_ptr<Slicer>>(m, "Slicer",
+      "Keeps a mesh and its adjacency for repeated slicing (e.g. while dragging a plane).")
+      .def(py::init([](const Mesh& mesh) {
+             Mesh copy = mesh;
+             py::gil_scoped_release release;
+             return std::make_shared<Slicer>(std::move(copy));
+           }),
+           py::arg("mesh"))
+      .def("slice",
+           [](const Slicer& s, const std::vector<Plane>& planes, const SliceOptions& o) {
+             py::gil_scoped_release release;
+             return s.slice(planes, o);
+           },
+           py::arg("planes"), py::arg("options") = SliceOptions())
+      .def("slice_one",
+           [](const Slicer& s, const Plane& plane, const SliceOptions& o) {
+             py::gil_scoped_release release;
+             return s.slice(plane, o);
+           },
+           py::arg("plane"), py::arg("options") = SliceOptions())
+      .def_property_readonly("num_triangles", [](const Slicer& s) { return s.mesh().triangles.rows(); });
+}
