@@ -26,7 +26,7 @@ target_compile_options(planar_sections_core PRIVATE -Wall -Wextra)
 if(PS_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_executable(planar_sections_tests
-    tests/test_main_helpers.cpp
+    tests/shapes.cpp
     tests/mesh/test_mesh.cpp
     tests/mesh/test_mesh_io.cpp
     tests/planes/test_plane.cpp

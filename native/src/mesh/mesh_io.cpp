@@ -55,6 +55,10 @@ Mesh read_mesh(const std::string& path) {
   } catch (const std::exception& e) {
     throw Error(ErrorCode::ParseError, "cannot read '" + path + "': " + e.what());
   }
+  if (!ok && ext == "obj" && points.empty()) {
+    // Any text is a valid OBJ file; one without vertices is an empty mesh.
+    throw Error(ErrorCode::EmptyMesh, "'" + path + "' contains no vertices");
+  }
   if (!ok) {
     throw Error(ErrorCode::ParseError,
                 "cannot read '" + path + "': not a valid ." + ext + " mesh file");

@@ -52,10 +52,12 @@ std::vector<Contour> classify_contours(std::vector<Polygon2> rings,
     c.parent = parent;
     c.is_hole = depth % 2 == 1;
     c.was_open = i < was_open.size() && was_open[i];
-    const double a = signed_area(rings[i]);
-    const bool ccw = a > 0.0;
-    c.points = (ccw == !c.is_hole) ? std::move(rings[i]) : reversed(rings[i]);
     c.area = c.is_hole ? -abs_area[i] : abs_area[i];
+  }
+  // Rings are moved out only after every containment test has used them.
+  for (size_t i = 0; i < n; ++i) {
+    const bool ccw = signed_area(rings[i]) > 0.0;
+    out[i].points = (ccw == !out[i].is_hole) ? std::move(rings[i]) : reversed(rings[i]);
   }
   return out;
 }
