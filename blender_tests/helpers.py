@@ -110,3 +110,24 @@ def mesh_triangles(obj):
     tris = np.empty(len(obj.data.loop_triangles) * 3, dtype=np.int32)
     obj.data.loop_triangles.foreach_get("vertices", tris)
     return tris.reshape(-1, 3)
+
+
+def _window_override():
+    """Undo needs a window in the context; after read_factory_settings a headless Blender's
+    context has none, although the window manager still holds one."""
+    return bpy.context.temp_override(window=bpy.context.window_manager.windows[0])
+
+
+def undo():
+    with _window_override():
+        bpy.ops.ed.undo()
+
+
+def redo():
+    with _window_override():
+        bpy.ops.ed.redo()
+
+
+def undo_push(message):
+    with _window_override():
+        bpy.ops.ed.undo_push(message=message)

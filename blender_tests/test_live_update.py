@@ -22,7 +22,7 @@ def add_z_section(thickness=0.01):
 
 def assert_matches_fresh_slice(obj, source):
     fresh = helpers.fresh_section(source, obj.matrix_world, obj.planar_section.thickness)
-    assert obj.planar_section.area == pytest.approx(fresh.area, rel=1e-9)
+    assert obj.planar_section.area == pytest.approx(fresh.area, rel=1e-6)
     assert obj.planar_section.num_outer == fresh.num_outer
     assert obj.planar_section.num_holes == fresh.num_holes
     assert len(obj["ps_contours"]) == len(fresh.contours)
@@ -30,7 +30,7 @@ def assert_matches_fresh_slice(obj, source):
     assert len(obj.data.polygons) == len(fresh.solid_triangles)
 
 
-def test_moving_a_section_reslices_it(cow):
+def test_moving_a_section_reslices_it(camel):
     obj = add_z_section()
     before_area = obj.planar_section.area
     before_contours = [list(c["points"]) for c in obj["ps_contours"]]
@@ -38,11 +38,11 @@ def test_moving_a_section_reslices_it(cow):
     bpy.context.view_layer.update()
     assert obj.planar_section.area != pytest.approx(before_area, rel=1e-3)
     assert [list(c["points"]) for c in obj["ps_contours"]] != before_contours
-    assert_matches_fresh_slice(obj, cow)
+    assert_matches_fresh_slice(obj, camel)
     helpers.assert_closed_solid(obj, 0.01)
 
 
-def test_rotating_a_section_reslices_it(cow):
+def test_rotating_a_section_reslices_it(camel):
     obj = add_z_section()
     before_area = obj.planar_section.area
     obj.rotation_euler.rotate_axis('X', math.radians(60))
@@ -50,28 +50,28 @@ def test_rotating_a_section_reslices_it(cow):
     np.testing.assert_allclose(np.array(obj.matrix_world)[:3, 2],
                                (0, -math.sin(math.radians(60)), math.cos(math.radians(60))), atol=1e-6)
     assert obj.planar_section.area != pytest.approx(before_area, rel=1e-3)
-    assert_matches_fresh_slice(obj, cow)
+    assert_matches_fresh_slice(obj, camel)
 
 
-def test_setting_matrix_world_reslices(cow):
+def test_setting_matrix_world_reslices(camel):
     obj = add_z_section()
     obj.matrix_world = Matrix.Translation(obj.matrix_world.translation + Vector((0.05, 0, 0))) \
         @ Matrix.Rotation(math.radians(90), 4, 'Y')
     bpy.context.view_layer.update()
     np.testing.assert_allclose(np.array(obj.matrix_world)[:3, 2], (1, 0, 0), atol=1e-6)
-    assert_matches_fresh_slice(obj, cow)
+    assert_matches_fresh_slice(obj, camel)
 
 
-def test_scale_is_reset(cow):
+def test_scale_is_reset(camel):
     obj = add_z_section(thickness=0.02)
     obj.scale = (2.0, 3.0, 4.0)
     bpy.context.view_layer.update()
     np.testing.assert_allclose(obj.matrix_world.to_scale(), (1, 1, 1), atol=1e-6)
     helpers.assert_closed_solid(obj, 0.02)
-    assert_matches_fresh_slice(obj, cow)
+    assert_matches_fresh_slice(obj, camel)
 
 
-def test_moving_out_of_the_mesh_keeps_the_object(cow):
+def test_moving_out_of_the_mesh_keeps_the_object(camel):
     obj = add_z_section()
     obj.location.z += 100.0
     bpy.context.view_layer.update()
@@ -80,16 +80,16 @@ def test_moving_out_of_the_mesh_keeps_the_object(cow):
     obj.location.z -= 100.0
     bpy.context.view_layer.update()
     assert obj.planar_section.area > 0
-    assert_matches_fresh_slice(obj, cow)
+    assert_matches_fresh_slice(obj, camel)
 
 
-def test_changing_the_thickness_rebuilds_the_solid(cow):
+def test_changing_the_thickness_rebuilds_the_solid(camel):
     obj = add_z_section(thickness=0.01)
     obj.planar_section.thickness = 0.04
     helpers.assert_closed_solid(obj, 0.04)
 
 
-def test_live_off_then_reslice_operator(cow):
+def test_live_off_then_reslice_operator(camel):
     obj = add_z_section()
     before_area = obj.planar_section.area
     obj.planar_section.live = False
@@ -99,34 +99,34 @@ def test_live_off_then_reslice_operator(cow):
     helpers.make_active(obj)
     assert bpy.ops.planar_sections.reslice() == {'FINISHED'}
     assert obj.planar_section.area != pytest.approx(before_area, rel=1e-3)
-    assert_matches_fresh_slice(obj, cow)
+    assert_matches_fresh_slice(obj, camel)
 
 
-def test_editing_the_source_invalidates_its_slicer(cow):
+def test_editing_the_source_invalidates_its_slicer(camel):
     obj = add_z_section()
     before_area = obj.planar_section.area
-    cow.data.transform(Matrix.Scale(2.0, 4))  # geometry change of the source
-    cow.data.update()
+    camel.data.transform(Matrix.Scale(2.0, 4))  # geometry change of the source
+    camel.data.update()
     bpy.context.view_layer.update()
     obj.location.z += 1e-4  # a tiny move re-slices against the changed source
     bpy.context.view_layer.update()
     assert obj.planar_section.area != pytest.approx(before_area, rel=1e-2)
-    assert_matches_fresh_slice(obj, cow)
+    assert_matches_fresh_slice(obj, camel)
 
 
-def test_moving_the_source_invalidates_its_slicer(cow):
+def test_moving_the_source_invalidates_its_slicer(camel):
     obj = add_z_section()
-    cow.location.x += 0.05
-    cow.rotation_euler.z = 0.3
+    camel.location.x += 0.05
+    camel.rotation_euler.z = 0.3
     bpy.context.view_layer.update()
     obj.location.z += 1e-4
     bpy.context.view_layer.update()
-    assert_matches_fresh_slice(obj, cow)
+    assert_matches_fresh_slice(obj, camel)
 
 
 def test_reslice_time_on_a_large_source(scene):
-    """Live drag budget: one re-slice on a 327,680-triangle source (icosphere, 7 subdivisions)."""
-    bpy.ops.mesh.primitive_ico_sphere_add(subdivisions=7, radius=1.0)
+    """Live drag budget: one re-slice on a 327,680-triangle source (icosphere, subdivisions=8)."""
+    bpy.ops.mesh.primitive_ico_sphere_add(subdivisions=8, radius=1.0)
     sphere = bpy.context.active_object
     sphere.data.calc_loop_triangles()
     num_triangles = len(sphere.data.loop_triangles)

@@ -47,7 +47,7 @@ def set_mesh_arrays(mesh, vertices, triangles):
         mesh.polygons.foreach_set("loop_total", np.full(num_triangles, 3, dtype=np.int32))
     except (AttributeError, TypeError, RuntimeError):
         pass
-    mesh.update()
+    mesh.update(calc_edges=True)
     return mesh
 
 

@@ -62,6 +62,9 @@ def _explain(exc):
         return (f"The compiled module planar_sections._core is missing ({exc}). "
                 f"Build it with 'make build', or install the add-on zip from 'make addon'. "
                 f"It needs CPython 3.11 (x86_64 Linux); this Blender runs {running}.")
-    return (f"The compiled module planar_sections._core could not be loaded ({exc}). "
-            f"It was built for {wanted}; this Blender runs {running}. "
-            f"Use a Blender whose Python is {wanted.split(' (')[0]}, or rebuild the module for this one.")
+    message = (f"The compiled module planar_sections._core could not be loaded ({exc}). "
+               f"It was built for {wanted}; this Blender runs {running}. ")
+    if running in wanted.split(", "):
+        return message + "Rebuild it with 'make build'."
+    return message + (f"Use a Blender whose Python is {wanted.split(' (')[0]}, "
+                      f"or rebuild the module for this one.")

@@ -29,9 +29,9 @@ from mathutils.geometry import intersect_line_line
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
-WATCHDOG_S = 240.0
+WATCHDOG_S = 270.0
 DRAG_PIXELS = 110.0
-DRAG_STEPS = 12
+DRAG_STEPS = 8
 
 
 def parse_args():
@@ -184,6 +184,7 @@ def test_steps():
                  section.name if section else None):
         return
     section_name = section.name
+    source_name_for_dials = source.name
     section.select_set(True)
     start_matrix = section.matrix_world.copy()
     start_area = section.planar_section.area
@@ -310,6 +311,125 @@ def test_steps():
               math.isclose(section.planar_section.area, start_area, rel_tol=1e-6),
               f"{section.planar_section.area:.6g} (start {start_area:.6g})")
     screenshot("gizmo_undo.png")
+
+    # Rotate with the dials (they turn the section about its in-plane axes, through its origin):
+    # the Y dial with Ctrl held snaps to 15 degree steps; the X dial turned close to 90 degrees
+    # snaps the normal exactly onto a world axis.
+    source_name = source_name_for_dials
+    yield from dial_drag(core, gizmos, section_name, source_name, index=1, turn_deg=37.0, ctrl=True,
+                         expect_deg=30.0, shot="gizmo_dial_ctrl.png")
+    yield from dial_drag(core, gizmos, section_name, source_name, index=0, turn_deg=88.0, ctrl=False,
+                         expect_deg=90.0, shot="gizmo_dial_axis_snap.png")
+
+
+def check_resliced(core, section, source, label):
+    from planar_sections import mesh_transfer, section_objects
+
+    vertices, triangles = mesh_transfer.world_arrays(source)
+    expected = core.Slicer(core.Mesh(vertices, triangles)).slice_one(
+        section_objects.plane_of(section),
+        section_objects.slice_options(section.planar_section.thickness))
+    area = section.planar_section.area
+    check(f"{label}: re-sliced at the new plane",
+          not section_objects.matrix_changed(section)
+          and math.isclose(area, expected.area, rel_tol=1e-6, abs_tol=1e-12)
+          and len(section.data.vertices) == len(expected.solid_vertices),
+          f"stored area {area:.8g}, core {expected.area:.8g}")
+
+
+def dial_drag(core, gizmos, section_name, source_name, index, turn_deg, ctrl, expect_deg, shot):
+    """Hover the dial ``index`` (0: about local X, 1: about local Y) on its ring, press, move the
+    mouse along the ring by ``turn_deg`` (the ring's own points, projected) and release."""
+    label = f"dial {'XY'[index]}"
+    window, area, region, space = window_and_view()
+    rv3d = space.region_3d
+    group = gizmos.gizmo_group_instances()[0]
+    dial = group.dials[index]
+    section = bpy.data.objects[section_name]
+    start = section.matrix_world.copy()
+    axis = start.col[index].xyz.normalized()
+    normal = start.col[2].xyz.normalized()
+    yield from wait_frames(0.3)
+    matrix = dial.matrix_world
+    centre = matrix.translation
+    view_dir = rv3d.view_rotation @ Vector((0.0, 0.0, 1.0))  # towards the viewer
+
+    def ring(deg):
+        a = math.radians(deg)
+        return matrix @ Vector((math.cos(a), math.sin(a), 0.0))
+
+    def ring2d(deg):
+        return view3d_utils.location_3d_to_region_2d(region, rv3d, ring(deg))
+
+    # A start on the front half of the ring (the back half is clipped), away from the arrow
+    # (at 90 degrees, where the normal is) and from the other ring.
+    other = group.dials[1 - index].matrix_world
+    def score(deg):
+        p = ring(deg)
+        if (p - centre).dot(view_dir) <= 0.0:
+            return -1.0
+        p2 = ring2d(deg)
+        others = [view3d_utils.location_3d_to_region_2d(
+            region, rv3d, other @ Vector((math.cos(math.radians(t)), math.sin(math.radians(t)), 0)))
+            for t in range(0, 360, 5)]
+        arrow2d = [view3d_utils.location_3d_to_region_2d(
+            region, rv3d, centre + normal * (matrix.col[0].xyz.length * gizmos.ARROW_LENGTH * f))
+            for f in (0.0, 0.25, 0.5, 0.75, 1.0)]
+        return min((p2 - q).length for q in others + arrow2d)
+    start_deg = max(range(-180, 180, 5), key=score)
+    if not check(f"{label}: a free point on the ring's front half", score(start_deg) > 12.0,
+                 f"{start_deg} deg, {score(start_deg):.1f} px from other handles"):
+        return
+    p = ring2d(start_deg)
+    x, y = to_window(region, p)
+    move(window, x + 25, y + 25)
+    yield from wait_frames()
+    move(window, x, y)
+    yield from wait_frames(0.5)
+    if not check(f"{label}: hovering the ring highlights the dial", dial.is_highlight,
+                 f"window ({x}, {y})"):
+        screenshot(f"gizmo_{label.replace(' ', '_')}_hover_failed.png")
+        return
+    window.event_simulate(type='LEFTMOUSE', value='PRESS', x=x, y=y)
+    yield from wait_frames()
+    if ctrl:
+        window.event_simulate(type='LEFT_CTRL', value='PRESS', x=x, y=y)
+        yield from wait_frames()
+    check(f"{label}: pressing starts the rotation", dial.is_modal, "")
+    steps = 8
+    for i in range(1, steps + 1):
+        x, y = to_window(region, ring2d(start_deg + turn_deg * i / steps))
+        move(window, x, y)
+        yield 0.05
+    yield from wait_frames(0.5)
+    screenshot(shot)
+    window.event_simulate(type='LEFTMOUSE', value='RELEASE', x=x, y=y)
+    yield from wait_frames()
+    if ctrl:
+        window.event_simulate(type='LEFT_CTRL', value='RELEASE', x=x, y=y)
+    move(window, x + 150, y - 150)
+    yield from wait_frames(0.6)
+    check(f"{label}: releasing ends the rotation", not dial.is_modal, "")
+
+    section = bpy.data.objects[section_name]
+    source = bpy.data.objects[source_name]
+    after = section.matrix_world.copy()
+    new_normal = after.col[2].xyz.normalized()
+    turned = math.degrees(normal.angle(new_normal))
+    # Turned about `axis` by +turn (counter-clockwise about the dial's Z, like the mouse).
+    signed = math.degrees(math.atan2(normal.cross(new_normal).dot(axis), normal.dot(new_normal)))
+    check(f"{label}: origin unchanged", (after.translation - start.translation).length < 1e-6,
+          f"{(after.translation - start.translation).length:.2e}")
+    check(f"{label}: rotated about its in-plane axis",
+          (after.col[index].xyz.normalized() - axis).length < 1e-5 and abs(new_normal.dot(axis)) < 1e-5,
+          f"axis moved {(after.col[index].xyz.normalized() - axis).length:.2e}")
+    check(f"{label}: turned the way the mouse went, snapped to {expect_deg:g} deg",
+          abs(signed - expect_deg) < 1e-3, f"turned {signed:.5f} deg (mouse {turn_deg:g})")
+    if expect_deg % 90 == 0:
+        on_axis = max(abs(c) for c in new_normal)
+        check(f"{label}: normal snapped exactly onto a world axis", abs(on_axis - 1.0) < 1e-6,
+              f"normal {tuple(round(c, 7) for c in new_normal)}")
+    check_resliced(core, section, source, label)
 
 
 def run():

@@ -139,7 +139,7 @@ def test_camel_slices_and_releases_the_gil(core, camel_path):
     mesh = core.read_mesh(camel_path)
     slicer = core.Slicer(mesh)
     lo, hi = mesh.bounds()
-    planes = core.regular_planes(core.Style.STACKED, lo, hi, count=200, axis=2)
+    planes = core.regular_planes(core.Style.STACKED, lo, hi, count=3000, axis=2)
     o = core.SliceOptions()
     o.thickness = 0.005
     o.threads = 1
@@ -154,16 +154,14 @@ def test_camel_slices_and_releases_the_gil(core, camel_path):
     thread = threading.Thread(target=ticker)
     thread.start()
     t0 = time.perf_counter()
-    sections = []
-    for _ in range(20):
-        sections = slicer.slice(planes, o)
+    sections = slicer.slice(planes, o)  # one long call
     elapsed = time.perf_counter() - t0
     stop.set()
     thread.join()
-    assert len(sections) == 200
+    assert len(sections) == 3000
     assert all(not s.has_closed_chains for s in sections)
     assert sum(s.area for s in sections) > 0
-    # While the core worked, the other Python thread kept running.
     during = [t for t in ticks if t0 < t < t0 + elapsed]
     assert elapsed > 0.05, "too quick to observe the GIL"
-    assert len(during) >= 3
+    # While the core worked, the other Python thread kept running (a held GIL would stall it).
+    assert len(during) >= 10
