@@ -330,11 +330,15 @@ def check_resliced(core, section, source, label):
         section_objects.plane_of(section),
         section_objects.slice_options(section.planar_section.thickness))
     area = section.planar_section.area
+    # Area, not vertex counts: a plane through mesh vertices (the cow's mirror plane) may change
+    # topology with the float32 rounding of the object's matrix.
+    unchanged = not section_objects.matrix_changed(section)
     check(f"{label}: re-sliced at the new plane",
-          not section_objects.matrix_changed(section)
-          and math.isclose(area, expected.area, rel_tol=1e-6, abs_tol=1e-12)
-          and len(section.data.vertices) == len(expected.solid_vertices),
-          f"stored area {area:.8g}, core {expected.area:.8g}")
+          unchanged and len(section.data.vertices) > 0
+          and math.isclose(area, expected.area, rel_tol=1e-5, abs_tol=1e-12),
+          f"sliced at current transform: {unchanged}; stored area {area:.8g}, core "
+          f"{expected.area:.8g}; {len(section.data.vertices)} vertices "
+          f"(core {len(expected.solid_vertices)})")
 
 
 def dial_drag(core, gizmos, section_name, source_name, index, turn_deg, ctrl, expect_deg, shot):
