@@ -167,7 +167,6 @@ def test_steps():
     for obj in list(scene.objects):  # the factory cube, camera and light
         bpy.data.objects.remove(obj)
     source = load_source(core, ARGS.mesh)
-    source.display_type = 'WIRE'
     for obj in scene.objects:
         obj.select_set(False)
     source.select_set(True)
@@ -198,6 +197,8 @@ def test_steps():
     rv3d.view_rotation = Quaternion((0.78, 0.42, 0.22, 0.41)).normalized()
     rv3d.view_distance = 1.7
     space.overlay.show_floor = True
+    space.shading.show_xray = True  # see the section inside the model
+    space.shading.xray_alpha = 0.35
     yield from wait_frames(0.6)
 
     groups = gizmos.gizmo_group_instances()
