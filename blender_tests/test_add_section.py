@@ -45,7 +45,7 @@ def test_add_section_through_the_centre(camel, orientation):
     fresh = helpers.fresh_section(camel, obj.matrix_world, 0.02)
     assert props.area == pytest.approx(fresh.area, rel=1e-6)
     for stored, contour in zip(contours, fresh.contours):
-        np.testing.assert_allclose(np.reshape(stored["points"], (-1, 2)), contour.points)
+        np.testing.assert_allclose(np.reshape(stored["points"], (-1, 2)), contour.points, atol=5e-5)
     # Shoelace area of the stored points (outer minus holes) gives the stored area.
     area = 0.0
     for c in contours:

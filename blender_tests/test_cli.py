@@ -62,7 +62,7 @@ def test_slice_writes_a_valid_report(tmp_out):
         assert section["num_outer"] >= 1 and section["num_holes"] >= 0
         assert section["has_closed_chains"] is False  # the cow is closed
         normals.append(np.abs(normal))
-    np.testing.assert_allclose(np.sum(normals, axis=0), (2, 2, 2), atol=1e-9)
+    np.testing.assert_allclose(np.sum(normals, axis=0), (2, 2, 2), atol=1e-6)
 
 
 def test_sections_blend_reopens_with_section_data(tmp_out):

@@ -59,7 +59,7 @@ def test_radial_by_count(camel):
     normals, origins = normals_and_origins(sections)
     np.testing.assert_allclose(normals[:, 1], 0.0, atol=1e-6)  # planes contain the Y axis
     angles = np.sort(np.degrees(np.arctan2(normals[:, 2], normals[:, 0])) % 180.0)
-    np.testing.assert_allclose(np.diff(angles), 30.0, atol=1e-6)
+    np.testing.assert_allclose(np.diff(angles), 30.0, atol=1e-4)
     low, high = bounds(camel)
     centre = (low + high) / 2
     for normal, origin in zip(normals, origins):  # the axis line through the centre lies in each

@@ -70,29 +70,35 @@ def _load_mesh_file(path):
 
 
 def _load_blend(path, object_name):
+    """Append the object to slice from a .blend into an empty scene (opening the file from a
+    running script is fragile in Blender 3.4; appending keeps this process's state valid)."""
     import bpy
     from planar_sections.cli_args import CliError
 
-    try:
-        bpy.ops.wm.open_mainfile(filepath=path, load_ui=False)
-    except RuntimeError as exc:
-        raise CliError(f"cannot open '{path}': {_blender_error(exc)}") from None
+    bpy.ops.wm.read_factory_settings(use_empty=True)
     _ensure_addon()
-    scene_objects = bpy.context.scene.objects
+    try:
+        with bpy.data.libraries.load(path, link=False) as (data_from, data_to):
+            names = list(data_from.objects)
+            data_to.objects = names if object_name is None else [n for n in names if n == object_name]
+    except (OSError, RuntimeError) as exc:
+        raise CliError(f"cannot read '{path}': {_blender_error(exc)}") from None
+    appended = [obj for obj in data_to.objects if obj is not None]
     if object_name is None:
-        meshes = [obj for obj in scene_objects if obj.type == 'MESH'
-                  and not obj.planar_section.is_section]
+        meshes = [obj for obj in appended if obj.type == 'MESH' and not obj.planar_section.is_section]
         if len(meshes) != 1:
-            names = ", ".join(sorted(obj.name for obj in meshes)) or "none"
-            raise CliError(f"'{path}' has {len(meshes)} mesh objects ({names}): "
+            listed = ", ".join(sorted(obj.name for obj in meshes)) or "none"
+            raise CliError(f"'{path}' has {len(meshes)} mesh objects ({listed}): "
                            f"name the one to slice with --object")
-        return meshes[0]
-    obj = scene_objects.get(object_name)
-    if obj is None:
-        names = ", ".join(sorted(o.name for o in scene_objects)) or "none"
-        raise CliError(f"no object '{object_name}' in the scene of '{path}' (objects: {names})")
-    if obj.type != 'MESH':
-        raise CliError(f"object '{object_name}' in '{path}' is a {obj.type.lower()}, not a mesh")
+        obj = meshes[0]
+    else:
+        if not appended:
+            listed = ", ".join(sorted(names)) or "none"
+            raise CliError(f"no object '{object_name}' in '{path}' (objects: {listed})")
+        obj = appended[0]
+        if obj.type != 'MESH':
+            raise CliError(f"object '{object_name}' in '{path}' is a {obj.type.lower()}, not a mesh")
+    bpy.context.scene.collection.objects.link(obj)
     return obj
 
 

@@ -173,15 +173,18 @@ def _theme_axis_colors(context):
 # the timer then pushes the undo step (outside of any drawing code).
 
 _pending_undo = {}   # object name -> undo message
+_drag_start = {}     # object name -> its matrix_world before the drag
 _drag_over = False
 _last_set = 0.0
 _GIVE_UP_S = 60.0    # a drag whose end was never seen (its view closed): push anyway
 
 
-def _note_change(obj_name, message):
+def _note_change(obj_name, message, before):
     global _last_set
     import time
 
+    if obj_name not in _pending_undo:
+        _drag_start[obj_name] = before
     _pending_undo[obj_name] = message
     _last_set = time.monotonic()
     if not bpy.app.timers.is_registered(_watch_drag):
@@ -207,10 +210,21 @@ def _watch_drag():
         _tag_3d_views()
         return 0.1
     _drag_over = False
-    message = ", ".join(sorted(set(_pending_undo.values())))
+    changed = []
+    for name, message in _pending_undo.items():
+        obj = bpy.data.objects.get(name)
+        start = _drag_start.get(name)
+        if obj is None or start is None or not _same_matrix(obj.matrix_world, start):
+            changed.append(message)
     _pending_undo.clear()
-    _push_undo(message)
+    _drag_start.clear()
+    if changed:  # nothing to push after a cancelled drag (Esc / right-click restored it)
+        _push_undo(", ".join(sorted(set(changed))))
     return None
+
+
+def _same_matrix(a, b, tolerance=1e-6):
+    return all(abs(a[i][j] - b[i][j]) <= tolerance for i in range(4) for j in range(4))
 
 
 def _push_undo(message):
@@ -260,9 +274,10 @@ class PLANAR_SECTIONS_GGT_section(bpy.types.GizmoGroup):
 
     def _write(self, obj, matrix, message):
         if obj.matrix_world != matrix:
+            before = obj.matrix_world.copy()
             obj.matrix_world = matrix
             self.was_modal = True
-            _note_change(obj.name, message)
+            _note_change(obj.name, message, before)
 
     # -- arrow: move along the normal ---------------------------------------------------------
 
@@ -413,8 +428,43 @@ def gizmo_group_instances():
 
 
 # --------------------------------------------------------------------------------------------
+# Settings panel (a collapsed sub-panel of the add-on's sidebar tab)
 
-classes = (PLANAR_SECTIONS_PG_gizmo_settings, PLANAR_SECTIONS_GGT_section)
+
+class PLANAR_SECTIONS_PT_gizmo(bpy.types.Panel):
+    bl_space_type = 'VIEW_3D'
+    bl_region_type = 'UI'
+    bl_category = "Sections"
+    bl_label = "Gizmo"
+    bl_options = {'DEFAULT_CLOSED'}
+
+    @classmethod
+    def poll(cls, context):
+        return settings(context) is not None
+
+    def draw(self, context):
+        st = settings(context)
+        layout = self.layout
+        layout.use_property_split = True
+        layout.use_property_decorate = False
+        col = layout.column()
+        col.prop(st, "use_axis_snap")
+        sub = col.column()
+        sub.active = st.use_axis_snap
+        sub.prop(st, "axis_snap_angle")
+        col.separator()
+        col.prop(st, "use_snap")
+        col.prop(st, "snap_angle")
+        sub = col.column()
+        sub.active = st.use_snap
+        sub.prop(st, "snap_distance")
+        layout.label(text="Ctrl while rotating: snap to Snap Angle", icon='INFO')
+
+
+# --------------------------------------------------------------------------------------------
+
+classes = (PLANAR_SECTIONS_PG_gizmo_settings, PLANAR_SECTIONS_GGT_section,
+           PLANAR_SECTIONS_PT_gizmo)
 
 
 def register():
@@ -427,6 +477,7 @@ def unregister():
     if bpy.app.timers.is_registered(_watch_drag):
         bpy.app.timers.unregister(_watch_drag)
     _pending_undo.clear()
+    _drag_start.clear()
     del bpy.types.Scene.planar_sections_gizmo
     for cls in reversed(classes):
         bpy.utils.unregister_class(cls)
