@@ -18,6 +18,8 @@ add_library(planar_sections_core STATIC
   src/sections/triangulate_section.cpp
   src/sections/extrude_section.cpp
   src/sections/slicer.cpp
+  # assembly (issue 4: slits, assembly checks)
+  src/assembly/section_intersection.cpp
 )
 target_include_directories(planar_sections_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(planar_sections_core PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL Threads::Threads)
@@ -34,6 +36,8 @@ if(PS_BUILD_TESTS)
     tests/sections/test_slicer.cpp
     tests/sections/test_contour_nesting.cpp
     tests/sections/test_extrude_section.cpp
+    # assembly (issue 4)
+    tests/assembly/test_section_intersection.cpp
   )
   target_link_libraries(planar_sections_tests PRIVATE planar_sections_core GTest::gtest GTest::gtest_main)
   target_compile_definitions(planar_sections_tests PRIVATE
