@@ -135,3 +135,13 @@ def test_non_mesh_object_cannot_be_sliced(scene):
 def test_no_active_object(scene):
     assert not bpy.ops.planar_sections.add_section.poll()
     assert not bpy.ops.planar_sections.reslice.poll()
+
+
+def test_view_orientation_follows_the_view(camel):
+    """invoke() copies the 3D view's rotation into these two vectors; headless we pass them."""
+    normal = np.array([1.0, 1.0, 1.0]) / math.sqrt(3)
+    right = np.array([1.0, -1.0, 0.0]) / math.sqrt(2)
+    bpy.ops.planar_sections.add_section(orientation='VIEW', view_normal=normal, view_x_axis=right)
+    matrix = np.array(helpers.sections_in_scene()[0].matrix_world)
+    np.testing.assert_allclose(matrix[:3, 2], normal, atol=1e-6)
+    np.testing.assert_allclose(matrix[:3, 0], right, atol=1e-6)

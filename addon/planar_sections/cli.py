@@ -149,14 +149,7 @@ def _slice(args, out):
         raise CliError(f"cannot save '{blend_path}': {_blender_error(exc)}") from None
     save_s = time.perf_counter() - started_save
 
-    sections = []
-    for name in run["objects"]:
-        obj = bpy.data.objects[name]
-        props = obj.planar_section
-        matrix = obj.matrix_world
-        sections.append(report.section_entry(
-            name, matrix.translation, matrix.col[2].xyz.normalized(), props.area,
-            props.num_outer, props.num_holes, props.has_closed_chains))
+    sections = [report.section_entry(**facts) for facts in run["sections"]]
     report_path = os.path.join(out_dir, "report.json")
     parameters = {
         "model": model, "object": source.name, "style": args.style, "axis": args.axis,

@@ -234,13 +234,20 @@ class PLANAR_SECTIONS_OT_regular_sections(_SectionOperator, bpy.types.Operator):
         window_manager = context.window_manager
         window_manager.progress_begin(0, len(sections))
         created = []
+        facts = []  # what was sliced, in full (float64) precision, for the command line's report
         try:
             collection = section_objects.section_collection(context.scene, source)
             for index, section in enumerate(sections):
                 if not section.empty:
-                    created.append(section_objects.create(
+                    obj = section_objects.create(
                         context.scene, source, section, self.thickness, collection=collection,
-                        name=f"{source.name} {self.style.title()} {index + 1:03d}"))
+                        name=f"{source.name} {self.style.title()} {index + 1:03d}")
+                    created.append(obj)
+                    facts.append(dict(
+                        name=obj.name, origin=section.plane.origin.tolist(),
+                        normal=section.plane.normal.tolist(), area=float(section.area),
+                        num_outer=int(section.num_outer), num_holes=int(section.num_holes),
+                        has_closed_chains=bool(section.has_closed_chains)))
                 window_manager.progress_update(index + 1)
         finally:
             window_manager.progress_end()
@@ -248,7 +255,7 @@ class PLANAR_SECTIONS_OT_regular_sections(_SectionOperator, bpy.types.Operator):
         if not created:
             raise ValueError(f"None of the {len(planes)} planes cuts '{source.name}'")
         _select_only(context, created)
-        last_run.update(source=source.name, objects=[obj.name for obj in created],
+        last_run.update(source=source.name, objects=[obj.name for obj in created], sections=facts,
                         planes=len(planes), slice_s=slice_s, build_scene_s=build_s)
         skipped = len(sections) - len(created)
         self.report({'INFO'}, f"Added {len(created)} sections of '{source.name}'"
