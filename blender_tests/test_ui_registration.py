@@ -20,3 +20,53 @@ def test_operators_are_undoable():
     for name in ("add_section", "regular_sections", "reslice"):
         operator = getattr(bpy.types, f"PLANAR_SECTIONS_OT_{name}")
         assert {'REGISTER', 'UNDO'} <= operator.bl_options
+
+
+class _Layout:
+    """Records what a panel or menu draws."""
+
+    def __init__(self):
+        self.operators, self.props, self.labels = [], [], []
+        self.alert = self.enabled = self.use_property_split = False
+
+    def box(self):
+        return self
+
+    def column(self, **_kwargs):
+        return self
+
+    def separator(self):
+        pass
+
+    def label(self, text="", **_kwargs):
+        self.labels.append(text)
+
+    def operator(self, idname, **_kwargs):
+        self.operators.append(idname)
+
+    def prop(self, _data, name, **_kwargs):
+        self.props.append(name)
+
+    def menu(self, idname, **_kwargs):
+        self.operators.append(idname)
+
+
+def _draw(cls):
+    from types import SimpleNamespace
+
+    layout = _Layout()
+    cls.draw(SimpleNamespace(layout=layout), bpy.context)
+    return layout
+
+
+def test_panels_draw(camel):
+    main = _draw(bpy.types.PLANAR_SECTIONS_PT_main)
+    assert main.operators == ["planar_sections.add_section", "planar_sections.regular_sections",
+                              "planar_sections.reslice"]
+    assert not bpy.types.PLANAR_SECTIONS_PT_section.poll(bpy.context)  # camel is no section
+    bpy.ops.planar_sections.add_section()
+    assert bpy.types.PLANAR_SECTIONS_PT_section.poll(bpy.context)
+    section = _draw(bpy.types.PLANAR_SECTIONS_PT_section)
+    assert {"source", "thickness", "area", "num_outer", "num_holes"} <= set(section.props)
+    menu = _draw(bpy.types.PLANAR_SECTIONS_MT_object)
+    assert "planar_sections.regular_sections" in menu.operators
