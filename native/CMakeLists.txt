@@ -20,9 +20,16 @@ add_library(planar_sections_core STATIC
   src/sections/slicer.cpp
   # assembly (issue 4: slits, assembly checks)
   src/assembly/section_intersection.cpp
+  src/assembly/polygon_booleans.cpp
+  src/assembly/slits.cpp
 )
 target_include_directories(planar_sections_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# Clipper (Debian's libpolyclipping-dev) for polygon booleans and offsets: slits, kerf.
+find_path(POLYCLIPPING_INCLUDE_DIR polyclipping/clipper.hpp REQUIRED)
+find_library(POLYCLIPPING_LIBRARY polyclipping REQUIRED)
 target_link_libraries(planar_sections_core PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL Threads::Threads)
+target_include_directories(planar_sections_core PRIVATE ${POLYCLIPPING_INCLUDE_DIR})
+target_link_libraries(planar_sections_core PRIVATE ${POLYCLIPPING_LIBRARY})
 target_compile_options(planar_sections_core PRIVATE -Wall -Wextra)
 
 if(PS_BUILD_TESTS)
@@ -38,6 +45,8 @@ if(PS_BUILD_TESTS)
     tests/sections/test_extrude_section.cpp
     # assembly (issue 4)
     tests/assembly/test_section_intersection.cpp
+    tests/assembly/test_polygon_booleans.cpp
+    tests/assembly/test_slits.cpp
   )
   target_link_libraries(planar_sections_tests PRIVATE planar_sections_core GTest::gtest GTest::gtest_main)
   target_compile_definitions(planar_sections_tests PRIVATE

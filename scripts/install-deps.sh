@@ -8,6 +8,7 @@ PKGS=(
   pybind11-dev python3-dev python3-numpy python3-pytest
   libgtest-dev libgmock-dev
   blender xvfb xauth
+  libpolyclipping-dev python3-ezdxf librsvg2-bin
 )
 missing=()
 for p in "${PKGS[@]}"; do
