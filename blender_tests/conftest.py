@@ -1,15 +1,13 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Fixtures of the headless Blender tests (run through run_tests.py inside Blender)."""
 
-import os
-
 import bpy
 import pytest
 
 import helpers
 
-# The real-window UI tests under ui/ are run by ui/run_ui_tests.sh, not headless.
-collect_ignore = [] if os.environ.get("PLANAR_SECTIONS_UI_TESTS") else ["ui"]
+# The real-window UI tests under ui/ are Blender scripts run by ui/run_ui_tests.sh, not pytest.
+collect_ignore = ["ui"]
 
 
 @pytest.fixture(scope="session", autouse=True)

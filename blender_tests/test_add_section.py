@@ -6,7 +6,7 @@ import math
 import bpy
 import numpy as np
 import pytest
-from mathutils import Matrix
+from mathutils import Matrix, Vector
 
 import helpers
 
@@ -145,3 +145,21 @@ def test_view_orientation_follows_the_view(camel):
     matrix = np.array(helpers.sections_in_scene()[0].matrix_world)
     np.testing.assert_allclose(matrix[:3, 2], normal, atol=1e-6)
     np.testing.assert_allclose(matrix[:3, 0], right, atol=1e-6)
+
+
+@pytest.mark.parametrize("region_type", ["WINDOW", "UI"])  # the viewport, or its sidebar tab
+def test_view_frame_from_a_3d_view(camel, region_type):
+    """Headless Blender runs execute() for 'INVOKE_DEFAULT', so test what invoke() reads."""
+    from mathutils import Quaternion
+    from planar_sections import operators
+
+    window = bpy.context.window_manager.windows[0]
+    area = next(a for a in window.screen.areas if a.type == 'VIEW_3D')
+    region = next(r for r in area.regions if r.type == region_type)
+    rotation = Quaternion((1.0, 0.0, 0.0), math.radians(70)) @ Quaternion((0.0, 0.0, 1.0), 0.4)
+    area.spaces.active.region_3d.view_rotation = rotation
+    with bpy.context.temp_override(window=window, area=area, region=region):
+        normal, x_axis = operators.view_frame(bpy.context)
+    np.testing.assert_allclose(normal, rotation @ Vector((0, 0, 1)), atol=1e-6)
+    np.testing.assert_allclose(x_axis, rotation @ Vector((1, 0, 0)), atol=1e-6)
+    assert operators.view_frame(bpy.context) is None  # no 3D view in the script's context

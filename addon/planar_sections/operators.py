@@ -71,6 +71,20 @@ def _poll_source(cls, context):
     return True
 
 
+def view_frame(context):
+    """(normal towards the viewer, screen-right axis) of the context's 3D view, or None.
+    From the viewport itself region_data is its RegionView3D; from the sidebar or a menu it may
+    be None, so fall back to the 3D view's main region."""
+    region_3d = getattr(context, "region_data", None)
+    space = getattr(context, "space_data", None)
+    if region_3d is None and space is not None and space.type == 'VIEW_3D':
+        region_3d = space.region_3d
+    if region_3d is None or not hasattr(region_3d, "view_rotation"):
+        return None
+    rotation = region_3d.view_rotation
+    return rotation @ Vector((0.0, 0.0, 1.0)), rotation @ Vector((1.0, 0.0, 0.0))
+
+
 class _SectionOperator:
     """Shared error handling: readable reports, never a traceback in the UI."""
 
@@ -119,11 +133,9 @@ class PLANAR_SECTIONS_OT_add_section(_SectionOperator, bpy.types.Operator):
         return _poll_source(cls, context)
 
     def invoke(self, context, event):
-        region_3d = getattr(context, "region_data", None)
-        if region_3d is not None and hasattr(region_3d, "view_rotation"):
-            rotation = region_3d.view_rotation
-            self.view_normal = rotation @ Vector((0.0, 0.0, 1.0))  # towards the viewer
-            self.view_x_axis = rotation @ Vector((1.0, 0.0, 0.0))  # screen right
+        frame = view_frame(context)
+        if frame is not None:
+            self.view_normal, self.view_x_axis = frame
         return self.execute(context)
 
     def _frame(self):
