@@ -11,7 +11,7 @@ from bpy.props import BoolProperty, FloatProperty, FloatVectorProperty, IntPrope
 
 def _thickness_changed(self, context):
     obj = self.id_data
-    if not self.is_section or self.source is None:
+    if not self.is_section:  # sections without a source rebuild from their contours
         return
     from . import section_objects
     try:

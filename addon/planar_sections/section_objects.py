@@ -143,8 +143,9 @@ def reslice_many(objects, depsgraph=None):
         if not is_section(obj) or obj.name_full in _applying:
             continue
         source = obj.planar_section.source
-        if source is None:
-            raise slicer_cache.SourceError(f"Section '{obj.name}' has no source object")
+        if source is None:  # imported (e.g. FlatFab): no mesh to slice, rebuild its contours
+            rebuild_from_contours(obj)
+            continue
         by_source.setdefault(source.name_full, (source, []))[1].append(obj)
     for source, sections in by_source.values():
         slicer, _mesh = slicer_cache.get(source, depsgraph)
@@ -156,6 +157,24 @@ def reslice_many(objects, depsgraph=None):
                 apply(obj, result, thickness)
             finally:
                 _applying.discard(obj.name_full)
+
+
+def rebuild_from_contours(obj):
+    """A section without a source (imported): rebuild its solid from its stored contours at its
+    current plane and thickness (resets any scale). Raises ValueError when it has no contours."""
+    core = native_module.core
+    records = obj.get(CONTOURS_KEY) or []
+    rings = [np.ascontiguousarray(np.asarray(record["points"], dtype=np.float64).reshape(-1, 2))
+             for record in records]
+    if not rings:
+        raise slicer_cache.SourceError(f"Section '{obj.name}' has no source object and no contours")
+    thickness = obj.planar_section.thickness
+    result = core.build_section(plane_of(obj), rings, slice_options(thickness))
+    _applying.add(obj.name_full)
+    try:
+        apply(obj, result, thickness)
+    finally:
+        _applying.discard(obj.name_full)
 
 
 def sections_of(source):
