@@ -22,6 +22,7 @@ add_library(planar_sections_core STATIC
   src/assembly/section_intersection.cpp
   src/assembly/polygon_booleans.cpp
   src/assembly/slits.cpp
+  src/assembly/assembly_checks.cpp
 )
 target_include_directories(planar_sections_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Clipper (Debian's libpolyclipping-dev) for polygon booleans and offsets: slits, kerf.
@@ -47,6 +48,7 @@ if(PS_BUILD_TESTS)
     tests/assembly/test_section_intersection.cpp
     tests/assembly/test_polygon_booleans.cpp
     tests/assembly/test_slits.cpp
+    tests/assembly/test_assembly_checks.cpp
   )
   target_link_libraries(planar_sections_tests PRIVATE planar_sections_core GTest::gtest GTest::gtest_main)
   target_compile_definitions(planar_sections_tests PRIVATE
