@@ -31,6 +31,22 @@ def world_arrays(obj, depsgraph=None):
     return np.ascontiguousarray(vertices), np.ascontiguousarray(triangles)
 
 
+_index_cache = {"starts": np.zeros(0, dtype=np.int32), "threes": np.zeros(0, dtype=np.int32)}
+
+
+def _loop_starts(count):
+    """0, 3, 6, ... (count values); cached, since live re-slicing builds meshes per mouse move."""
+    if len(_index_cache["starts"]) < count:
+        _index_cache["starts"] = np.arange(0, 3 * max(count, 4096), 3, dtype=np.int32)
+    return _index_cache["starts"][:count]
+
+
+def _threes(count):
+    if len(_index_cache["threes"]) < count:
+        _index_cache["threes"] = np.full(max(count, 4096), 3, dtype=np.int32)
+    return _index_cache["threes"][:count]
+
+
 def set_mesh_arrays(mesh, vertices, triangles):
     """Replace the mesh's geometry with the given triangles (vertices (k,3), triangles (j,3))."""
     vertices = np.asarray(vertices, dtype=np.float32).reshape(-1, 3)
@@ -42,9 +58,9 @@ def set_mesh_arrays(mesh, vertices, triangles):
     mesh.loops.add(num_triangles * 3)
     mesh.loops.foreach_set("vertex_index", triangles.ravel())
     mesh.polygons.add(num_triangles)
-    mesh.polygons.foreach_set("loop_start", np.arange(0, num_triangles * 3, 3, dtype=np.int32))
+    mesh.polygons.foreach_set("loop_start", _loop_starts(num_triangles))
     try:  # read-only (derived from loop_start) in Blender 4.x
-        mesh.polygons.foreach_set("loop_total", np.full(num_triangles, 3, dtype=np.int32))
+        mesh.polygons.foreach_set("loop_total", _threes(num_triangles))
     except (AttributeError, TypeError, RuntimeError):
         pass
     mesh.update(calc_edges=True)
