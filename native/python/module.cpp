@@ -16,6 +16,11 @@
 #include "planar_sections/planes/regular_planes.hpp"
 #include "planar_sections/sections/section.hpp"
 #include "planar_sections/sections/slicer.hpp"
+// assembly (issue 4)
+#include "planar_sections/assembly/assembly_checks.hpp"
+#include "planar_sections/assembly/polygon_booleans.hpp"
+#include "planar_sections/assembly/section_intersection.hpp"
+#include "planar_sections/assembly/slits.hpp"
 
 namespace py = pybind11;
 using namespace planar_sections;
@@ -77,6 +82,158 @@ py::array vec_array(const Eigen::Vector3d& v) {
 }
 
 }  // namespace
+
+// ---- Assembly and fabrication (issue 4: slits, assembly checks, region offsets) ------------
+// docs/python-api.md "Assembly". Kept in one function so other blocks stay untouched.
+namespace {
+
+Rings rings_arg(const py::handle& obj, const char* name) {
+  Rings out;
+  for (const auto& r : py::reinterpret_borrow<py::iterable>(obj)) {
+    auto a = checked<double>(r, name, 2);
+    out.emplace_back(Eigen::Map<const Polygon2>(a.data(), a.shape(0), 2));
+  }
+  return out;
+}
+
+py::list rings_out(const Rings& rings) {
+  py::list out;
+  for (const Polygon2& r : rings) out.append(py::array(py::cast(r)));
+  return out;
+}
+
+void bind_assembly(py::module_& m) {
+  py::class_<SharedSegment>(m, "SharedSegment", "A piece of two planes' line inside both outlines.")
+      .def_property_readonly("start", [](const SharedSegment& s) { return s.range.start; })
+      .def_property_readonly("end", [](const SharedSegment& s) { return s.range.end; })
+      .def_property_readonly("length", [](const SharedSegment& s) { return s.range.length(); })
+      .def_property_readonly("p0", [](const SharedSegment& s) { return vec_array(s.p0); })
+      .def_property_readonly("p1", [](const SharedSegment& s) { return vec_array(s.p1); });
+  py::class_<SectionIntersection>(m, "SectionIntersection")
+      .def_readonly("a", &SectionIntersection::a)
+      .def_readonly("b", &SectionIntersection::b)
+      .def_readonly("angle", &SectionIntersection::angle)
+      .def_property_readonly("point", [](const SectionIntersection& x) { return vec_array(x.line.point); })
+      .def_property_readonly("direction", [](const SectionIntersection& x) { return vec_array(x.line.direction); })
+      .def_readonly("segments", &SectionIntersection::segments);
+  m.def("section_intersections",
+        [](const std::vector<Section>& sections, double parallel_tolerance, double min_length) {
+          IntersectionOptions o;
+          o.parallel_tolerance = parallel_tolerance;
+          o.min_length = min_length;
+          py::gil_scoped_release release;
+          return section_intersections(sections, o);
+        },
+        py::arg("sections"), py::kw_only(), py::arg("parallel_tolerance") = 1e-6,
+        py::arg("min_length") = 1e-9,
+        "Every intersecting pair (a < b): the planes' line clipped to both outlines (3.1.6).");
+
+  py::class_<SlitOptions>(m, "SlitOptions")
+      .def(py::init<>())
+      .def_readwrite("clearance", &SlitOptions::clearance)
+      .def_readwrite("orthogonal_tolerance", &SlitOptions::orthogonal_tolerance)
+      .def_readwrite("min_angle", &SlitOptions::min_angle)
+      .def_readwrite("build_solids", &SlitOptions::build_solids);
+  py::class_<Slit>(m, "Slit")
+      .def_readonly("joint", &Slit::joint)
+      .def_readonly("section", &Slit::section)
+      .def_readonly("partner", &Slit::partner)
+      .def_property_readonly("mouth", [](const Slit& s) { return py::array(py::cast(Eigen::Vector2d(s.mouth))); })
+      .def_property_readonly("end", [](const Slit& s) { return py::array(py::cast(Eigen::Vector2d(s.end))); })
+      .def_readonly("width", &Slit::width)
+      .def_readonly("depth", &Slit::depth)
+      .def_readonly("extension", &Slit::extension)
+      .def_property_readonly("rectangle", [](py::object self) { return view(self.cast<const Slit&>().rectangle, self); });
+  py::class_<Joint>(m, "Joint")
+      .def_readonly("a", &Joint::a)
+      .def_readonly("b", &Joint::b)
+      .def_property_readonly("p0", [](const Joint& j) { return vec_array(j.p0); })
+      .def_property_readonly("p1", [](const Joint& j) { return vec_array(j.p1); })
+      .def_property_readonly("direction", [](const Joint& j) { return vec_array(j.direction); })
+      .def_readonly("angle", &Joint::angle)
+      .def_readonly("loose", &Joint::loose)
+      .def_readonly("slit_a", &Joint::slit_a)
+      .def_readonly("slit_b", &Joint::slit_b);
+  py::class_<SlitResult>(m, "SlitResult")
+      .def_readonly("joints", &SlitResult::joints)
+      .def_readonly("slits", &SlitResult::slits)
+      .def_readonly("parts", &SlitResult::parts)
+      .def_readonly("warnings", &SlitResult::warnings);
+  m.def("cut_slits",
+        [](const std::vector<Section>& sections, const std::vector<double>& thickness,
+           const SlitOptions& o) {
+          py::gil_scoped_release release;
+          return cut_slits(sections, thickness, o);
+        },
+        py::arg("sections"), py::arg("thickness"), py::arg("options") = SlitOptions(),
+        "Slits of every shared segment and the slotted parts (3.1.6, 5.5.2).");
+
+  py::class_<AssemblyOptions>(m, "AssemblyOptions")
+      .def(py::init<>())
+      .def_readwrite("parallel_tolerance", &AssemblyOptions::parallel_tolerance)
+      .def_readwrite("max_cycle_length", &AssemblyOptions::max_cycle_length)
+      .def_readwrite("max_cycles", &AssemblyOptions::max_cycles)
+      .def_readwrite("root", &AssemblyOptions::root);
+  py::class_<AssemblyReport>(m, "AssemblyReport")
+      .def_readonly("num_sections", &AssemblyReport::num_sections)
+      .def_property_readonly("edges", [](const AssemblyReport& r) {
+        py::list out;
+        for (const auto& e : r.edges) out.append(py::make_tuple(e.a, e.b, vec_array(e.direction)));
+        return out;
+      })
+      .def_readonly("component", &AssemblyReport::component)
+      .def_readonly("num_components", &AssemblyReport::num_components)
+      .def_readonly("root", &AssemblyReport::root)
+      .def_readonly("unconnected", &AssemblyReport::unconnected)
+      .def_readonly("locked_cycles", &AssemblyReport::locked_cycles)
+      .def_readonly("cycles_truncated", &AssemblyReport::cycles_truncated)
+      .def_readonly("suggested_removals", &AssemblyReport::suggested_removals)
+      .def_property_readonly("connected", &AssemblyReport::connected)
+      .def_property_readonly("feasible", &AssemblyReport::feasible);
+  m.def("check_assembly",
+        [](const std::vector<Section>& sections, const AssemblyOptions& o) {
+          py::gil_scoped_release release;
+          return check_assembly(sections, o);
+        },
+        py::arg("sections"), py::arg("options") = AssemblyOptions(),
+        "Connectedness and locked cycles of the intersection graph (3.1.6, 5.5.1).");
+
+  py::enum_<OffsetJoin>(m, "OffsetJoin")
+      .value("ROUND", OffsetJoin::Round)
+      .value("MITER", OffsetJoin::Miter)
+      .value("SQUARE", OffsetJoin::Square);
+  m.def("offset_region",
+        [](py::object rings, double delta, OffsetJoin join, double arc_tolerance) {
+          Rings in = rings_arg(rings, "ring");
+          Rings out;
+          {
+            py::gil_scoped_release release;
+            out = offset_region(in, delta, join, arc_tolerance);
+          }
+          return rings_out(out);
+        },
+        py::arg("rings"), py::arg("delta"), py::arg("join") = OffsetJoin::Round,
+        py::arg("arc_tolerance") = 0.0,
+        "Region (even-odd rings (k,2)) grown by delta: outlines out, holes and slits in (Clipper).");
+  m.def("region_difference",
+        [](py::object region, py::object cutters) {
+          return rings_out(region_difference(rings_arg(region, "ring"), rings_arg(cutters, "cutter")));
+        },
+        py::arg("region"), py::arg("cutters"));
+  m.def("region_union",
+        [](py::object region, py::object others) {
+          return rings_out(region_union(rings_arg(region, "ring"), rings_arg(others, "ring")));
+        },
+        py::arg("region"), py::arg("others"));
+  m.def("region_intersection",
+        [](py::object region, py::object others) {
+          return rings_out(region_intersection(rings_arg(region, "ring"), rings_arg(others, "ring")));
+        },
+        py::arg("region"), py::arg("others"));
+}
+
+}  // namespace
+// ---- end assembly ---------------------------------------------------------------------------
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "Planar Sections core: plane-mesh slicing into planar sections (C++).";
@@ -267,4 +424,6 @@ PYBIND11_MODULE(_core, m) {
            },
            py::arg("plane"), py::arg("options") = SliceOptions())
       .def_property_readonly("num_triangles", [](const Slicer& s) { return s.mesh().triangles.rows(); });
+
+  bind_assembly(m);  // issue 4: slits, assembly checks, region offsets
 }
