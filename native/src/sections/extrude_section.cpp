@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -12,10 +13,66 @@
 
 namespace planar_sections {
 
-Solid extrude_section(const Fill& fill, double thickness) {
+namespace {
+
+// Where contours touch or cross (self-intersecting models), one fill vertex can join separate
+// fans of triangles; the side walls of both fans would then share its vertical edge (4 faces).
+// Giving every fan its own copy of the vertex keeps the solid edge-manifold.
+Fill split_pinched_vertices(const Fill& fill) {
+  const Eigen::Index nt = fill.triangles.rows();
+  std::vector<std::int64_t> parent(static_cast<size_t>(3 * nt));
+  for (size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<std::int64_t>(i);
+  auto find = [&](std::int64_t x) {
+    while (parent[static_cast<size_t>(x)] != x) {
+      x = parent[static_cast<size_t>(x)] = parent[static_cast<size_t>(parent[static_cast<size_t>(x)])];
+    }
+    return x;
+  };
+  // Corners of the same vertex whose triangles share an edge at that vertex are one fan.
+  std::vector<std::tuple<std::int64_t, std::int64_t, std::int64_t>> spokes;  // (v, w, corner)
+  spokes.reserve(static_cast<size_t>(6 * nt));
+  for (Eigen::Index t = 0; t < nt; ++t) {
+    for (int k = 0; k < 3; ++k) {
+      const std::int64_t corner = 3 * t + k;
+      const std::int64_t v = fill.triangles(t, k);
+      spokes.emplace_back(v, fill.triangles(t, (k + 1) % 3), corner);
+      spokes.emplace_back(v, fill.triangles(t, (k + 2) % 3), corner);
+    }
+  }
+  std::sort(spokes.begin(), spokes.end());
+  for (size_t i = 1; i < spokes.size(); ++i) {
+    const auto& [v0, w0, c0] = spokes[i - 1];
+    const auto& [v1, w1, c1] = spokes[i];
+    if (v0 == v1 && w0 == w1) parent[static_cast<size_t>(find(c0))] = find(c1);
+  }
+  Fill out;
+  out.triangles.resize(nt, 3);
+  std::vector<std::int64_t> new_index(static_cast<size_t>(3 * nt), -1);  // by fan root corner
+  std::vector<Eigen::Index> source;
+  for (Eigen::Index t = 0; t < nt; ++t) {
+    for (int k = 0; k < 3; ++k) {
+      const auto root = static_cast<size_t>(find(3 * t + k));
+      if (new_index[root] < 0) {
+        new_index[root] = static_cast<std::int64_t>(source.size());
+        source.push_back(fill.triangles(t, k));
+      }
+      out.triangles(t, k) = static_cast<std::int32_t>(new_index[root]);
+    }
+  }
+  out.vertices.resize(static_cast<Eigen::Index>(source.size()), 2);
+  for (size_t i = 0; i < source.size(); ++i) {
+    out.vertices.row(static_cast<Eigen::Index>(i)) = fill.vertices.row(source[i]);
+  }
+  return out;
+}
+
+}  // namespace
+
+Solid extrude_section(const Fill& input, double thickness) {
   if (!std::isfinite(thickness) || thickness <= 0.0) {
     throw Error(ErrorCode::InvalidArgument, "the thickness must be a positive number");
   }
+  const Fill fill = split_pinched_vertices(input);
   const Eigen::Index nv = fill.vertices.rows();
   const Eigen::Index nt = fill.triangles.rows();
   const double h = 0.5 * thickness;
