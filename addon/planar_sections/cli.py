@@ -165,7 +165,13 @@ def _slice(args, out):
     return 0
 
 
-COMMANDS = {"slice": _slice}
+def _sheets(args, out):
+    from planar_sections import cli_sheets
+
+    return cli_sheets.run(args, out)
+
+
+COMMANDS = {"slice": _slice, "sheets": _sheets}
 
 
 def main(argv):

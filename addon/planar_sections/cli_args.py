@@ -49,6 +49,16 @@ def _positive_int(text):
     return value
 
 
+def _non_negative_float(text):
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: '{text}'") from None
+    if not math.isfinite(value) or value < 0.0:
+        raise argparse.ArgumentTypeError(f"must be >= 0, got '{text}'")
+    return value
+
+
 def _axis(text):
     value = text.upper()
     if value not in ("X", "Y", "Z"):
@@ -85,6 +95,9 @@ def build_parser():
                         help="the mesh object to slice in a .blend (optional if it has one mesh)")
     slice_.add_argument("--verbose", action="store_true", default=argparse.SUPPRESS,
                         help=argparse.SUPPRESS)
+
+    from . import cli_sheets  # sheets (issue 4): its arguments live beside its handler
+    cli_sheets.add_parser(commands, _positive_float, _positive_int, _non_negative_float)
     return parser
 
 

@@ -146,8 +146,10 @@ SlitResult cut_slits(const std::vector<Section>& sections, const std::vector<dou
       sa.joint = sb.joint = id;
       sa.section = sb.partner = x.a;
       sa.partner = sb.section = x.b;
-      for (const Slit* sl : {&sa, &sb}) {
-        if (sl->extension > 1e-9 * std::max(1.0, e - s)) {
+      for (Slit* sl : {&sa, &sb}) {
+        // Round-off (planes stored in single precision, e.g. Blender matrices) is no extension.
+        if (sl->extension <= 1e-6 * (e - s)) sl->extension = 0.0;
+        if (sl->extension > 0.0) {
           result.warnings.push_back(
               "joint " + std::to_string(id) + ": the slit in section " +
               std::to_string(sl->section) + " runs " + fmt("%.4g", sl->extension) +
