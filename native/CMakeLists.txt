@@ -23,6 +23,11 @@ add_library(planar_sections_core STATIC
   src/assembly/polygon_booleans.cpp
   src/assembly/slits.cpp
   src/assembly/assembly_checks.cpp
+  # physics (issue 5: equilibrium, plate stress)
+  src/physics/material.cpp
+  src/physics/plate_assembly.cpp
+  src/physics/equilibrium.cpp
+  src/physics/plate_stress.cpp
 )
 target_include_directories(planar_sections_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Clipper (Debian's libpolyclipping-dev) for polygon booleans and offsets: slits, kerf.
@@ -49,12 +54,19 @@ if(PS_BUILD_TESTS)
     tests/assembly/test_polygon_booleans.cpp
     tests/assembly/test_slits.cpp
     tests/assembly/test_assembly_checks.cpp
+    # physics (issue 5)
+    tests/physics/test_equilibrium.cpp
+    tests/physics/test_plate_stress.cpp
   )
   target_link_libraries(planar_sections_tests PRIVATE planar_sections_core GTest::gtest GTest::gtest_main)
   target_compile_definitions(planar_sections_tests PRIVATE
     PS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   include(GoogleTest)
   gtest_discover_tests(planar_sections_tests DISCOVERY_TIMEOUT 60)
+  # physics benchmark (issue 5), run by hand: build/native/bench_physics (see docs/benchmarks.md)
+  add_executable(bench_physics ../benchmarks/bench_physics.cpp)
+  target_include_directories(bench_physics PRIVATE tests)
+  target_link_libraries(bench_physics PRIVATE planar_sections_core)
 endif()
 
 if(PS_BUILD_PYTHON)
