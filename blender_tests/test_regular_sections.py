@@ -107,9 +107,8 @@ def test_zero_spacing_is_refused(camel):
     assert "spacing" in str(info.value)
 
 
-@pytest.mark.xfail(strict=False, reason="core: a self-intersecting source (cow.off) gives contours "
-                   "that cross; the CDT's Steiner points make side-wall edges with 4 faces")
 def test_self_intersecting_source_still_gives_closed_solids(cow):
+    # cow.off intersects itself: its contours cross, and the solids must still be closed.
     bpy.ops.planar_sections.regular_sections(style='XYZ', mode='COUNT', count=7, thickness=0.01)
     for obj in helpers.sections_in_scene():
         helpers.assert_closed_solid(obj, 0.01)
