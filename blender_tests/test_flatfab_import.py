@@ -279,3 +279,32 @@ def test_thickness_change_rebuilds_an_imported_section(scene):
     z = helpers.local_vertices(obj)[:, 2]
     assert z.min() == pytest.approx(-0.005) and z.max() == pytest.approx(0.005)
     bpy.ops.planar_sections.reslice()  # selected imported sections: no error
+
+
+# --- bin/planar-sections import ------------------------------------------------------------------
+
+def test_cli_import_writes_blend_and_report(tmp_path):
+    import json
+
+    out = tmp_path / "spider2"
+    result = helpers.run([helpers.CLI, "import", model_path("spider2"), "--out", str(out)])
+    assert result.returncode == 0, result.stderr
+    report = json.loads((out / "report.json").read_text())
+    raw = raw_planes(model_path("spider2"))
+    assert report["command"] == "import" and report["num_sections"] == len(raw) == 21
+    P, T, B, curves = raw[1]
+    entry = report["sections"][1]
+    np.testing.assert_allclose(entry["plane"]["origin"], y_up_inches_to_blender(P), atol=1e-6)
+    expected = abs(shoelace(bezier_polygon(curves[0]))) * INCH ** 2
+    assert entry["area"] == pytest.approx(expected, rel=1e-6)
+    assert (out / "sections.blend").is_file()
+
+
+def test_cli_import_malformed_file_is_one_line_with_the_line_number(tmp_path):
+    path, lineno = write_variant(tmp_path, "spider2", _replace_p)
+    result = helpers.run([helpers.CLI, "import", path, "--out", str(tmp_path / "out")])
+    assert result.returncode == 1
+    lines = result.stderr.splitlines()
+    assert len(lines) == 1 and lines[0].startswith("planar-sections: error: ")
+    assert f"line {lineno}: expected 'P x y z'" in lines[0]
+    assert not (tmp_path / "out" / "sections.blend").exists()

@@ -171,7 +171,13 @@ def _sheets(args, out):
     return cli_sheets.run(args, out)
 
 
-COMMANDS = {"slice": _slice, "sheets": _sheets}
+def _import(args, out):
+    from planar_sections import cli_import
+
+    return cli_import.run(args, out)
+
+
+COMMANDS = {"slice": _slice, "sheets": _sheets, "import": _import}
 
 
 def main(argv):

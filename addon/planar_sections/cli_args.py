@@ -98,6 +98,8 @@ def build_parser():
 
     from . import cli_sheets  # sheets (issue 4): its arguments live beside its handler
     cli_sheets.add_parser(commands, _positive_float, _positive_int, _non_negative_float)
+    from . import cli_import  # import (issue 5): FlatFab models
+    cli_import.add_parser(commands, _positive_float)
     return parser
 
 
