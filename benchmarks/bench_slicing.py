@@ -79,25 +79,21 @@ def bench_parallel_planes(obj, count=100):
     ours["total_contours"] = ours["transfer"] + ours["slicer"] + ours["contours"]
     points = sum(len(c.points) for s in sections for c in s.contours)
 
-    # What existing slicer add-ons do: one bisect of a fresh copy of the mesh per plane,
-    # keeping only the cut.
-    base = bmesh.new()
-    base.from_mesh(obj.data)
-    copy_time = bisect_time = 0.0
+    # What existing slicer add-ons do: bmesh.ops.bisect_plane once per plane. The cuts go into
+    # one copy of the mesh (a fresh copy per plane costs a further ~7 s each at this size).
+    a = time.perf_counter()
+    bm = bmesh.new()
+    bm.from_mesh(obj.data)
+    copy_time = time.perf_counter() - a
+    bisect_time = 0.0
     cut_edges = 0
     for plane in planes:
-        a = time.perf_counter()
-        bm = base.copy()
         b = time.perf_counter()
         result = bmesh.ops.bisect_plane(bm, geom=bm.verts[:] + bm.edges[:] + bm.faces[:],
-                                        plane_co=tuple(plane.origin), plane_no=tuple(plane.normal),
-                                        clear_inner=True, clear_outer=True)
-        c = time.perf_counter()
+                                        plane_co=tuple(plane.origin), plane_no=tuple(plane.normal))
+        bisect_time += time.perf_counter() - b
         cut_edges += sum(1 for g in result["geom_cut"] if isinstance(g, bmesh.types.BMEdge))
-        bm.free()
-        copy_time += b - a
-        bisect_time += c - b
-    base.free()
+    bm.free()
     bisect = {"copy": copy_time, "bisect": bisect_time, "total": copy_time + bisect_time}
     return ours, bisect, points, cut_edges
 
@@ -165,8 +161,8 @@ def main():
         f"| ours: 100 sections, contours only ({points:,} contour points) | {ms(ours['contours'])} |",
         f"| **ours, total to contours** | **{ms(ours['total_contours'])}** |",
         f"| ours: 100 sections with triangulated 3 mm solids (same Slicer) | {ms(ours['solids'])} |",
-        f"| bmesh.ops.bisect_plane loop: copying the bmesh per plane | {ms(bisect['copy'])} |",
-        f"| bmesh.ops.bisect_plane loop: bisecting ({cut_edges:,} cut edges) | {ms(bisect['bisect'])} |",
+        f"| bisect loop: Blender mesh → bmesh (once) | {ms(bisect['copy'])} |",
+        f"| bisect loop: 100 × bmesh.ops.bisect_plane ({cut_edges:,} cut edges) | {ms(bisect['bisect'])} |",
         f"| **bisect loop, total** | **{ms(bisect['total'])}** |",
         "",
         f"Ratio (bisect loop total / ours total to contours): **{bisect['total'] / ours['total_contours']:.0f}×**; "
@@ -192,4 +188,5 @@ def main():
     print(block)
 
 
-main()
+if __name__ == "__main__":
+    main()
