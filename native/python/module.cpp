@@ -21,6 +21,12 @@
 #include "planar_sections/assembly/polygon_booleans.hpp"
 #include "planar_sections/assembly/section_intersection.hpp"
 #include "planar_sections/assembly/slits.hpp"
+#include "planar_sections/assembly/stability.hpp"
+// physics (issue 5)
+#include "planar_sections/physics/equilibrium.hpp"
+#include "planar_sections/physics/material.hpp"
+#include "planar_sections/physics/plate_assembly.hpp"
+#include "planar_sections/physics/plate_stress.hpp"
 
 namespace py = pybind11;
 using namespace planar_sections;
@@ -230,10 +236,253 @@ void bind_assembly(py::module_& m) {
           return rings_out(region_intersection(rings_arg(region, "ring"), rings_arg(others, "ring")));
         },
         py::arg("region"), py::arg("others"));
+
+  struct Points {  // (k, 3) array of world points
+    static py::array of(const std::vector<Eigen::Vector3d>& points) {
+      py::array_t<double> out({static_cast<py::ssize_t>(points.size()), py::ssize_t(3)});
+      auto w = out.mutable_unchecked<2>();
+      for (size_t i = 0; i < points.size(); ++i)
+        for (int k = 0; k < 3; ++k) w(i, k) = points[i][k];
+      return out;
+    }
+  };
+  py::class_<StabilityReport>(m, "StabilityReport")
+      .def_readonly("stable", &StabilityReport::stable)
+      .def_readonly("verdict", &StabilityReport::verdict)
+      .def_property_readonly("up", [](const StabilityReport& r) { return vec_array(r.up); })
+      .def_readonly("ground_height", &StabilityReport::ground_height)
+      .def_readonly("mass", &StabilityReport::mass)
+      .def_readonly("clamped", &StabilityReport::clamped)
+      .def_readonly("below_ground", &StabilityReport::below_ground)
+      .def_readonly("total_mass", &StabilityReport::total_mass)
+      .def_property_readonly("center_of_mass", [](const StabilityReport& r) { return vec_array(r.center_of_mass); })
+      .def_property_readonly("center_on_ground", [](const StabilityReport& r) { return vec_array(r.center_on_ground); })
+      .def_property_readonly("contacts", [](const StabilityReport& r) { return Points::of(r.contacts); })
+      .def_readonly("contact_section", &StabilityReport::contact_section)
+      .def_property_readonly("hull", [](const StabilityReport& r) { return Points::of(r.hull); })
+      .def_readonly("margin", &StabilityReport::margin);
+  m.def("check_stability",
+        [](const std::vector<Section>& sections, const std::vector<double>& thickness,
+           py::object up, py::object ground_height, double contact_tolerance, double min_margin) {
+          StabilityOptions o;
+          if (!up.is_none()) {
+            auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(up);
+            if (!a || a.size() != 3) throw py::value_error("up must be 3 numbers");
+            o.up = Eigen::Vector3d(a.data()[0], a.data()[1], a.data()[2]);
+          }
+          if (!ground_height.is_none()) o.ground_height = ground_height.cast<double>();
+          o.contact_tolerance = contact_tolerance;
+          o.min_margin = min_margin;
+          py::gil_scoped_release release;
+          return check_stability(sections, thickness, o);
+        },
+        py::arg("sections"), py::arg("thickness"), py::kw_only(), py::arg("up") = py::none(),
+        py::arg("ground_height") = py::none(), py::arg("contact_tolerance") = -1.0,
+        py::arg("min_margin") = 0.0,
+        "Centre of mass against the hull of the ground contacts, sections clamped at the ground "
+        "(None: the lowest point) (3.1.6, 5.5.1).");
 }
 
 }  // namespace
 // ---- end assembly ---------------------------------------------------------------------------
+
+// ---- Physics (issue 5: thesis 5.4, Appendix A) --------------------------------------------
+// docs/python-api.md "Physics". SI units (m, kg, N, Pa). Kept in one function.
+namespace {
+
+Eigen::Vector2d vec2(const py::handle& obj, const char* name) {
+  auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(obj);
+  if (!a || a.size() != 2) throw py::value_error(std::string(name) + " must be 2 numbers");
+  return {a.data()[0], a.data()[1]};
+}
+
+py::array vec2_array(const Eigen::Vector2d& v) {
+  py::array_t<double> a(2);
+  a.mutable_data()[0] = v.x();
+  a.mutable_data()[1] = v.y();
+  return std::move(a);
+}
+
+void bind_physics(py::module_& m) {
+  py::class_<Material>(m, "Material", "Sheet material: limit stress (Pa), density (kg/m3), thickness (m).")
+      .def(py::init([](const std::string& name, double limit_stress, double density, double thickness) {
+             Material mat{name, limit_stress, density, thickness};
+             validate_material(mat);
+             return mat;
+           }),
+           py::arg("name") = "custom", py::arg("limit_stress") = 65e6, py::arg("density") = 1190.0,
+           py::arg("thickness") = 0.003175)
+      .def_readwrite("name", &Material::name)
+      .def_readwrite("limit_stress", &Material::limit_stress)
+      .def_readwrite("density", &Material::density)
+      .def_readwrite("thickness", &Material::thickness)
+      .def("__repr__", [](const Material& mat) {
+        return "Material('" + mat.name + "', limit_stress=" + std::to_string(mat.limit_stress) +
+               ", density=" + std::to_string(mat.density) + ", thickness=" + std::to_string(mat.thickness) + ")";
+      });
+  m.def("material_preset", &material_preset, py::arg("name"),
+        "A preset material: acrylic, birch_plywood, mdf, cardboard (docs/physics.md).");
+  m.def("material_preset_names", &material_preset_names);
+  m.def("validate_material", &validate_material, py::arg("material"));
+
+  py::class_<PointLoad>(m, "PointLoad", "A force (N) at a world point (m) of a plate.")
+      .def(py::init([](int plate, py::object point, py::object force) {
+             return PointLoad{plate, vec3(point, "point"), vec3(force, "force")};
+           }),
+           py::arg("plate"), py::arg("point"), py::arg("force"))
+      .def_readonly("plate", &PointLoad::plate)
+      .def_property_readonly("point", [](const PointLoad& l) { return vec_array(l.point); })
+      .def_property_readonly("force", [](const PointLoad& l) { return vec_array(l.force); });
+  py::class_<PlateJoint>(m, "PlateJoint")
+      .def_readonly("a", &PlateJoint::a)
+      .def_readonly("b", &PlateJoint::b)
+      .def_property_readonly("point", [](const PlateJoint& j) { return vec_array(j.point); })
+      .def_property_readonly("direction", [](const PlateJoint& j) { return vec_array(j.direction); })
+      .def_readonly("length", &PlateJoint::length);
+  py::class_<GroundContact>(m, "GroundContact")
+      .def_readonly("plate", &GroundContact::plate)
+      .def_property_readonly("point", [](const GroundContact& c) { return vec_array(c.point); });
+  py::class_<PlateMass>(m, "PlateMass")
+      .def_readonly("area", &PlateMass::area)
+      .def_readonly("mass", &PlateMass::mass)
+      .def_property_readonly("centroid", [](const PlateMass& p) { return vec_array(p.centroid); })
+      .def_property_readonly("centroid_2d", [](const PlateMass& p) { return vec2_array(p.centroid_2d); });
+  m.def("plate_mass", &plate_mass, py::arg("plate"), py::arg("material"));
+
+  py::class_<PlateAssemblyOptions>(m, "PlateAssemblyOptions")
+      .def(py::init<>())
+      .def_readwrite("ground_height", &PlateAssemblyOptions::ground_height)
+      .def_readwrite("contact_tolerance", &PlateAssemblyOptions::contact_tolerance)
+      .def_readwrite("min_joint_length", &PlateAssemblyOptions::min_joint_length);
+  py::class_<PlateAssembly>(m, "PlateAssembly", "Plates, material, gravity, loads, joints, contacts (SI).")
+      .def_property_readonly("num_plates", [](const PlateAssembly& a) { return a.plates.size(); })
+      .def_readonly("material", &PlateAssembly::material)
+      .def_property_readonly("gravity", [](const PlateAssembly& a) { return vec_array(a.gravity); })
+      .def_readonly("ground_height", &PlateAssembly::ground_height)
+      .def_readonly("loads", &PlateAssembly::loads)
+      .def_readonly("joints", &PlateAssembly::joints)
+      .def_readonly("contacts", &PlateAssembly::contacts);
+  m.def("make_assembly",
+        [](std::vector<Section> plates, const Material& material, std::vector<PointLoad> loads,
+           const PlateAssemblyOptions& options, py::object gravity) {
+          const Eigen::Vector3d g = vec3(gravity, "gravity");
+          py::gil_scoped_release release;
+          return make_assembly(std::move(plates), material, std::move(loads), options, g);
+        },
+        py::arg("plates"), py::arg("material"), py::arg("loads") = std::vector<PointLoad>(),
+        py::arg("options") = PlateAssemblyOptions(),
+        py::arg("gravity") = std::vector<double>{0.0, 0.0, -9.81},
+        "The assembly of world-space plates (metres, each with its fill): joints at shared "
+        "segments' midpoints, ground contacts at the lowest points (A.1).");
+
+  py::class_<EquilibriumOptions>(m, "EquilibriumOptions")
+      .def(py::init<>())
+      .def_readwrite("max_iterations", &EquilibriumOptions::max_iterations)
+      .def_readwrite("tangential_stiffness", &EquilibriumOptions::tangential_stiffness)
+      .def_readwrite("stability_margin", &EquilibriumOptions::stability_margin);
+  py::class_<JointForce>(m, "JointForce", "Force and couple on joint's plate a (b gets the opposite).")
+      .def_property_readonly("force", [](const JointForce& f) { return vec_array(f.force); })
+      .def_property_readonly("torque", [](const JointForce& f) { return vec_array(f.torque); });
+  py::class_<ContactForce>(m, "ContactForce")
+      .def_property_readonly("force", [](const ContactForce& f) { return vec_array(f.force); })
+      .def_readonly("normal", &ContactForce::normal)
+      .def_readonly("active", &ContactForce::active);
+  py::class_<EquilibriumResult>(m, "EquilibriumResult")
+      .def_readonly("stable", &EquilibriumResult::stable)
+      .def_readonly("problem", &EquilibriumResult::problem)
+      .def_readonly("floating", &EquilibriumResult::floating)
+      .def_readonly("tipping", &EquilibriumResult::tipping)
+      .def_readonly("plates", &EquilibriumResult::plates)
+      .def_property_readonly("center_of_mass", [](const EquilibriumResult& r) { return vec_array(r.center_of_mass); })
+      .def_readonly("joints", &EquilibriumResult::joints)
+      .def_readonly("contacts", &EquilibriumResult::contacts)
+      .def_readonly("iterations", &EquilibriumResult::iterations)
+      .def_readonly("converged", &EquilibriumResult::converged)
+      .def_readonly("residual", &EquilibriumResult::residual)
+      .def_readonly("solve_seconds", &EquilibriumResult::solve_seconds);
+  m.def("solve_equilibrium",
+        [](const PlateAssembly& a, const EquilibriumOptions& o) {
+          py::gil_scoped_release release;
+          return solve_equilibrium(a, o);
+        },
+        py::arg("assembly"), py::arg("options") = EquilibriumOptions(),
+        "Stability check, then joint and contact forces by penalty energy + Newton (5.5.1, A.1).");
+
+  py::enum_<CrossSectionKind>(m, "CrossSectionKind")
+      .value("REGULAR", CrossSectionKind::Regular)
+      .value("JOINT", CrossSectionKind::Joint);
+  py::class_<CrossSection>(m, "CrossSection")
+      .def_readonly("plate", &CrossSection::plate)
+      .def_readonly("kind", &CrossSection::kind)
+      .def_readonly("joint", &CrossSection::joint)
+      .def_property_readonly("end0", [](const CrossSection& c) { return vec2_array(c.end0); })
+      .def_property_readonly("end1", [](const CrossSection& c) { return vec2_array(c.end1); })
+      .def_property_readonly("p0", [](const CrossSection& c) { return vec_array(c.p0); })
+      .def_property_readonly("p1", [](const CrossSection& c) { return vec_array(c.p1); })
+      .def_property_readonly("center", [](const CrossSection& c) { return vec_array(c.center); })
+      .def_readonly("length", &CrossSection::length)
+      .def_property_readonly("axis", [](const CrossSection& c) { return vec_array(c.axis); })
+      .def_property_readonly("moment", [](const CrossSection& c) { return vec_array(c.moment); })
+      .def_readonly("mass_positive", &CrossSection::mass_positive)
+      .def_readonly("stress_v", &CrossSection::stress_v)
+      .def_readonly("stress_n", &CrossSection::stress_n)
+      .def_readonly("stress", &CrossSection::stress)
+      .def_readonly("ratio", &CrossSection::ratio);
+  py::class_<StressOptions>(m, "StressOptions")
+      .def(py::init<>())
+      .def_readwrite("spacing", &StressOptions::spacing)
+      .def_readwrite("fan_count", &StressOptions::fan_count)
+      .def_readwrite("fan_offset", &StressOptions::fan_offset)
+      .def_readwrite("keep_ratio", &StressOptions::keep_ratio);
+  py::class_<PlateStress>(m, "PlateStress")
+      .def_readonly("max_stress", &PlateStress::max_stress)
+      .def_readonly("max_ratio", &PlateStress::max_ratio)
+      .def_readonly("num_cross_sections", &PlateStress::num_cross_sections)
+      .def_readonly("worst", &PlateStress::worst);
+  py::class_<StressResult>(m, "StressResult")
+      .def_readonly("plates", &StressResult::plates)
+      .def_readonly("cross_sections", &StressResult::cross_sections)
+      .def_readonly("max_ratio", &StressResult::max_ratio)
+      .def_readonly("worst_plate", &StressResult::worst_plate)
+      .def_readonly("seconds", &StressResult::seconds)
+      .def("segments", [](const StressResult& r) {
+        // Bulk arrays for drawing: (k,6) float64 p0|p1, (k,) ratios, (k,) int32 plates.
+        const py::ssize_t k = static_cast<py::ssize_t>(r.cross_sections.size());
+        py::array_t<double> seg({k, py::ssize_t(6)});
+        py::array_t<double> ratio(k);
+        py::array_t<std::int32_t> plate(k);
+        double* s = seg.mutable_data();
+        for (py::ssize_t i = 0; i < k; ++i) {
+          const CrossSection& c = r.cross_sections[static_cast<std::size_t>(i)];
+          for (int d = 0; d < 3; ++d) {
+            s[6 * i + d] = c.p0[d];
+            s[6 * i + 3 + d] = c.p1[d];
+          }
+          ratio.mutable_data()[i] = c.ratio;
+          plate.mutable_data()[i] = c.plate;
+        }
+        return py::make_tuple(seg, ratio, plate);
+      }, "(segments (k,6) p0|p1, ratios (k,), plates (k,) int32) of the kept cross-sections.");
+  m.def("analyse_stress",
+        [](const PlateAssembly& a, const EquilibriumResult& e, const StressOptions& o) {
+          py::gil_scoped_release release;
+          return analyse_stress(a, e, o);
+        },
+        py::arg("assembly"), py::arg("equilibrium"), py::arg("options") = StressOptions(),
+        "Cross-sectional bending stress of every plate (A.2); Error when not stable.");
+  m.def("evaluate_cross_section",
+        [](const PlateAssembly& a, const EquilibriumResult& e, int plate, py::object point,
+           py::object direction) {
+          const Eigen::Vector2d p = vec2(point, "point"), d = vec2(direction, "direction");
+          py::gil_scoped_release release;
+          return evaluate_cross_section(a, e, plate, p, d);
+        },
+        py::arg("assembly"), py::arg("equilibrium"), py::arg("plate"), py::arg("point"),
+        py::arg("direction"), "One cross-section of a plate (plate-frame point and direction).");
+}
+
+}  // namespace
+// ---- end physics ----------------------------------------------------------------------------
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "Planar Sections core: plane-mesh slicing into planar sections (C++).";
@@ -426,4 +675,5 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("num_triangles", [](const Slicer& s) { return s.mesh().triangles.rows(); });
 
   bind_assembly(m);  // issue 4: slits, assembly checks, region offsets
+  bind_physics(m);   // issue 5: equilibrium and stress (thesis 5.4, Appendix A)
 }

@@ -77,7 +77,7 @@ std::vector<GroundContact> find_ground_contacts(const std::vector<Section>& plat
 }
 
 PlateAssembly make_assembly(std::vector<Section> plates, const Material& material,
-                            std::vector<PointLoad> loads, const AssemblyOptions& options,
+                            std::vector<PointLoad> loads, const PlateAssemblyOptions& options,
                             const Eigen::Vector3d& gravity) {
   validate_material(material);
   if (plates.empty()) throw Error(ErrorCode::InvalidArgument, "an assembly needs at least one plate");

@@ -56,7 +56,7 @@ struct PlateAssembly {
   std::vector<GroundContact> contacts;
 };
 
-struct AssemblyOptions {
+struct PlateAssemblyOptions {
   /// Height of the ground along -gravity; NaN: the lowest point of all plates.
   double ground_height = std::numeric_limits<double>::quiet_NaN();
   /// Outline points within this distance (m) of the ground touch it.
@@ -82,7 +82,7 @@ std::vector<GroundContact> find_ground_contacts(const std::vector<Section>& plat
 /// finite values). Throws Error(InvalidArgument) for bad input (no plates, a plate without a
 /// fill, a bad material, zero gravity, a load on a missing plate).
 PlateAssembly make_assembly(std::vector<Section> plates, const Material& material,
-                            std::vector<PointLoad> loads, const AssemblyOptions& options = {},
+                            std::vector<PointLoad> loads, const PlateAssemblyOptions& options = {},
                             const Eigen::Vector3d& gravity = Eigen::Vector3d(0.0, 0.0, -9.81));
 
 }  // namespace planar_sections
