@@ -23,6 +23,7 @@ add_library(planar_sections_core STATIC
   src/assembly/polygon_booleans.cpp
   src/assembly/slits.cpp
   src/assembly/assembly_checks.cpp
+  src/assembly/stability.cpp
   # physics (issue 5: equilibrium, plate stress)
   src/physics/material.cpp
   src/physics/plate_assembly.cpp
@@ -54,6 +55,7 @@ if(PS_BUILD_TESTS)
     tests/assembly/test_polygon_booleans.cpp
     tests/assembly/test_slits.cpp
     tests/assembly/test_assembly_checks.cpp
+    tests/assembly/test_stability.cpp
     # physics (issue 5)
     tests/physics/test_equilibrium.cpp
     tests/physics/test_plate_stress.cpp
