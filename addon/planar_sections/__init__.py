@@ -21,7 +21,10 @@ __version__ = "0.1.0"
 # Sub-modules with bpy classes, registered in this order and unregistered in reverse.
 _MODULE_NAMES = ("properties", "operators", "panels", "menus", "live_update")
 # Optional sub-modules written separately: registered when present, never fatal.
-_OPTIONAL_MODULE_NAMES = ("gizmos", "flatfab_import", "sheet_objects")
+_OPTIONAL_MODULE_NAMES = ("gizmos", "flatfab_import", "sheet_objects",
+                          # issue 4: slits on the solids, assembly checks (in this order)
+                          "assembly_properties", "slit_display", "assembly_check",
+                          "assembly_overlay", "assembly_panel")
 
 _registered = []
 

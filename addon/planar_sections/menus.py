@@ -18,6 +18,7 @@ class PLANAR_SECTIONS_MT_object(bpy.types.Menu):
         layout.operator("planar_sections.regular_sections", icon='MOD_ARRAY')
         layout.separator()
         layout.operator("planar_sections.reslice", icon='FILE_REFRESH')
+        layout.operator("planar_sections.check_assembly", icon='CHECKMARK')
 
 
 def draw_object_menu(self, context):

@@ -103,6 +103,8 @@ def apply(obj, section, thickness):
     props.has_closed_chains = summary["has_closed_chains"]
     obj[CONTOURS_KEY] = section_data.contour_records(section)
     props.sliced_matrix = _flat(obj.matrix_world)
+    from . import slit_display  # its depsgraph handler cuts the slits (issue 4)
+    slit_display.note_applied(obj, section)
 
 
 def create(scene, source, section, thickness, collection=None, name=None):
