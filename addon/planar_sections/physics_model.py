@@ -17,6 +17,10 @@ import numpy as np
 
 # Section 5.4: cross-sections are shown from 1/5 of the limit (blue) to the limit (red).
 DISPLAY_FROM = 0.2
+# Chords shorter than this (m) are not analysed: where two outline parts nearly touch (hand-drawn
+# FlatFab outlines, Bezier sampling) sliver chords of microns would read as huge stresses; a
+# laser's kerf alone is ~0.2 mm, so narrower necks are not real parts anyway.
+MIN_CROSS_SECTION = 5e-4
 RAMP = ((0.0, 0.25, 1.0), (0.0, 0.8, 0.2), (1.0, 0.9, 0.0), (1.0, 0.5, 0.0), (1.0, 0.0, 0.0))
 
 
@@ -150,15 +154,19 @@ class PlateCache:
 
 
 def simulate(core, plates, loads, mat, *, unit_scale=1.0, gravity=(0.0, 0.0, -9.81),
-             safety_factor=1.0, cache=None, stress_options=None):
+             safety_factor=1.0, cache=None, stress_options=None, ground_tolerance=1e-3):
     """Run the whole analysis; returns a PhysicsResult (scene units). Raises PhysicsError for
     input that cannot be simulated at all (no sections, bad values); an unstable model is a
-    result with ``stable`` False, not an error."""
+    result with ``stable`` False, not an error. ``ground_tolerance`` (m): outline points this
+    close to the lowest point touch the ground (hand-made models' feet are rarely level to
+    0.1 mm)."""
     started = time.perf_counter()
     if not plates:
         raise PhysicsError("there are no sections to simulate")
     if not (math.isfinite(unit_scale) and unit_scale > 0):
         raise PhysicsError(f"bad unit scale {unit_scale}")
+    if not (math.isfinite(ground_tolerance) and ground_tolerance >= 0.0):
+        raise PhysicsError(f"the ground tolerance must be >= 0, got {ground_tolerance}")
     if not (math.isfinite(safety_factor) and safety_factor >= 1.0):
         raise PhysicsError(f"the safety factor must be at least 1, got {safety_factor}")
     g = np.asarray(gravity, dtype=np.float64).reshape(3)
@@ -189,7 +197,9 @@ def simulate(core, plates, loads, mat, *, unit_scale=1.0, gravity=(0.0, 0.0, -9.
 
     t0 = time.perf_counter()
     try:
-        assembly = core.make_assembly(sections, allowed, core_loads,
+        assembly_options = core.PlateAssemblyOptions()
+        assembly_options.contact_tolerance = float(ground_tolerance)
+        assembly = core.make_assembly(sections, allowed, core_loads, assembly_options,
                                       gravity=np.ascontiguousarray(g))
         eq = core.solve_equilibrium(assembly)
     except core.Error as exc:
@@ -227,6 +237,8 @@ def simulate(core, plates, loads, mat, *, unit_scale=1.0, gravity=(0.0, 0.0, -9.
     t0 = time.perf_counter()
     options = stress_options if stress_options is not None else core.StressOptions()
     options.keep_ratio = DISPLAY_FROM
+    if stress_options is None:
+        options.min_length = MIN_CROSS_SECTION
     try:
         stress = core.analyse_stress(assembly, eq, options)
     except core.Error as exc:

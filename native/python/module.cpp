@@ -433,7 +433,8 @@ void bind_physics(py::module_& m) {
       .def_readwrite("spacing", &StressOptions::spacing)
       .def_readwrite("fan_count", &StressOptions::fan_count)
       .def_readwrite("fan_offset", &StressOptions::fan_offset)
-      .def_readwrite("keep_ratio", &StressOptions::keep_ratio);
+      .def_readwrite("keep_ratio", &StressOptions::keep_ratio)
+      .def_readwrite("min_length", &StressOptions::min_length);
   py::class_<PlateStress>(m, "PlateStress")
       .def_readonly("max_stress", &PlateStress::max_stress)
       .def_readonly("max_ratio", &PlateStress::max_ratio)

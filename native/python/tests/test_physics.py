@@ -71,6 +71,12 @@ def test_cantilever_equilibrium_and_stress(core):
     assert segments.shape == (k, 6) and ratios.shape == (k,) and plates.dtype == np.int32
     assert k > 0 and (ratios >= 0.05 - 1e-12).all()
     assert np.allclose(segments[0, :3], s.cross_sections[0].p0)
+    o.min_length = 1.0  # longer than every chord: nothing is analysed
+    none = core.analyse_stress(a, e, o)
+    assert none.max_ratio == 0.0 and all(p.num_cross_sections == 0 for p in none.plates)
+    o.min_length = -1.0
+    with pytest.raises(core.Error):
+        core.analyse_stress(a, e, o)
 
 
 def test_unstable_model_is_reported_not_solved(core):

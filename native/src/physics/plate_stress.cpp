@@ -280,7 +280,8 @@ StressResult analyse_stress(const PlateAssembly& a, const EquilibriumResult& e,
                             const StressOptions& o) {
   const auto started = std::chrono::steady_clock::now();
   require_stable(e);
-  if (!(o.spacing >= 0.0) || o.fan_count < 0 || !(o.fan_offset >= 0.0) || !(o.keep_ratio >= 0.0))
+  if (!(o.spacing >= 0.0) || o.fan_count < 0 || !(o.fan_offset >= 0.0) || !(o.keep_ratio >= 0.0) ||
+      !(o.min_length >= 0.0))
     throw Error(ErrorCode::InvalidArgument, "stress options must be non-negative");
   const auto points = plate_force_points(a, e);
   StressResult result;
@@ -291,6 +292,7 @@ StressResult analyse_stress(const PlateAssembly& a, const EquilibriumResult& e,
     PlateCutter cutter(s, a.material, a.gravity, points[p]);
     PlateStress& ps = result.plates[p];
     auto consider = [&](CrossSection x, CrossSectionKind kind, int joint) {
+      if ((x.p1 - x.p0).norm() < o.min_length) return;
       x.plate = p;
       x.kind = kind;
       x.joint = joint;

@@ -59,6 +59,7 @@ struct StressOptions {
   int fan_count = 12;       // directions of the fan around each joint (over 180°)
   double fan_offset = 0.0;  // m, the fan lines pass this far from the joint; 0: the thickness
   double keep_ratio = 0.2;  // cross-sections at or above this ratio are returned (1/5: 5.4)
+  double min_length = 0.0;  // m: shorter chords are skipped (slivers where outlines nearly touch)
 };
 
 struct PlateStress {

@@ -1,0 +1,85 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The stress overlay: the stressed cross-sections of the last simulation drawn in the 3D view
+as coloured lines, blue at 1/5 of the limit through green, yellow and orange to red at the
+limit (thesis 5.4, Figure 5.24). gpu module only (no bgl); built-in shader names differ between
+Blender 3.x ('3D_…') and 4.x (unprefixed), so both are tried."""
+
+import bpy
+import numpy as np
+
+from . import physics_model, physics_run
+
+_handle = None
+_batches = {}   # scene name -> (result id, shader, batch, uses polyline uniforms)
+
+
+def line_arrays(result):
+    """(positions (2k,3) float32, colours (2k,4) float32) of a result's cross-sections, the
+    weakest drawn first so the most stressed lie on top."""
+    if result is None or result.segments is None or len(result.segments) == 0:
+        return np.zeros((0, 3), np.float32), np.zeros((0, 4), np.float32)
+    order = np.argsort(result.ratios, kind="stable")
+    segments = np.asarray(result.segments)[order]
+    positions = segments.reshape(-1, 3).astype(np.float32)
+    colours = np.repeat(physics_model.stress_colors(np.asarray(result.ratios)[order]), 2, axis=0)
+    return positions, colours
+
+
+def _shader():
+    import gpu
+
+    for name, polyline in (("POLYLINE_SMOOTH_COLOR", True), ("3D_POLYLINE_SMOOTH_COLOR", True),
+                           ("SMOOTH_COLOR", False), ("3D_SMOOTH_COLOR", False)):
+        try:
+            return gpu.shader.from_builtin(name), polyline
+        except (ValueError, SystemError, TypeError):
+            continue
+    raise RuntimeError("no built-in smooth-colour shader")
+
+
+def _draw():
+    context = bpy.context
+    scene = context.scene
+    settings = getattr(scene, "planar_physics", None)
+    if settings is None or not settings.show_overlay:
+        return
+    result = physics_run.results.get(scene.name_full)
+    if result is None or not result.stable or len(result.ratios) == 0:
+        return
+    import gpu
+    from gpu_extras.batch import batch_for_shader
+
+    cached = _batches.get(scene.name_full)
+    if cached is None or cached[0] != id(result):
+        shader, polyline = _shader()
+        positions, colours = line_arrays(result)
+        batch = batch_for_shader(shader, 'LINES', {"pos": positions, "color": colours})
+        cached = (id(result), shader, batch, polyline)
+        _batches[scene.name_full] = cached
+    _, shader, batch, polyline = cached
+    gpu.state.blend_set('ALPHA')
+    gpu.state.depth_test_set('LESS_EQUAL')
+    shader.bind()
+    if polyline:
+        region = context.region
+        shader.uniform_float("viewportSize", (region.width, region.height))
+        shader.uniform_float("lineWidth", 3.0)
+    else:
+        gpu.state.line_width_set(3.0)
+    batch.draw(shader)
+    gpu.state.depth_test_set('NONE')
+    gpu.state.blend_set('NONE')
+
+
+def register():
+    global _handle
+    if _handle is None:
+        _handle = bpy.types.SpaceView3D.draw_handler_add(_draw, (), 'WINDOW', 'POST_VIEW')
+
+
+def unregister():
+    global _handle
+    if _handle is not None:
+        bpy.types.SpaceView3D.draw_handler_remove(_handle, 'WINDOW')
+        _handle = None
+    _batches.clear()
