@@ -29,6 +29,17 @@ add_library(planar_sections_core STATIC
   src/physics/plate_assembly.cpp
   src/physics/equilibrium.cpp
   src/physics/plate_stress.cpp
+  # features and plane space (issue 3: automatic minimal planar sections)
+  src/features/feature.cpp
+  src/features/normalization.cpp
+  src/features/principal_axes.cpp
+  src/features/reflective_symmetry.cpp
+  src/features/extract_features.cpp
+  src/plane_space/plane_coordinates.cpp
+  src/plane_space/plane_space.cpp
+  src/plane_space/greedy_selection.cpp
+  src/plane_space/plane_refinement.cpp
+  src/plane_space/minimal_sections.cpp
 )
 target_include_directories(planar_sections_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Clipper (Debian's libpolyclipping-dev) for polygon booleans and offsets: slits, kerf.
@@ -59,6 +70,10 @@ if(PS_BUILD_TESTS)
     # physics (issue 5)
     tests/physics/test_equilibrium.cpp
     tests/physics/test_plate_stress.cpp
+    # features and plane space (issue 3)
+    tests/features/test_features.cpp
+    tests/plane_space/test_plane_space.cpp
+    tests/plane_space/test_minimal_sections.cpp
   )
   target_link_libraries(planar_sections_tests PRIVATE planar_sections_core GTest::gtest GTest::gtest_main)
   target_compile_definitions(planar_sections_tests PRIVATE
@@ -69,6 +84,11 @@ if(PS_BUILD_TESTS)
   add_executable(bench_physics ../benchmarks/bench_physics.cpp)
   target_include_directories(bench_physics PRIVATE tests)
   target_link_libraries(bench_physics PRIVATE planar_sections_core)
+  # MPS benchmark and explainer (issue 3), run by hand: build/native/bench_mps MODEL.off ...
+  add_executable(bench_mps ../benchmarks/bench_mps.cpp tests/shapes.cpp)
+  target_include_directories(bench_mps PRIVATE tests)
+  target_compile_definitions(bench_mps PRIVATE PS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(bench_mps PRIVATE planar_sections_core)
 endif()
 
 if(PS_BUILD_PYTHON)

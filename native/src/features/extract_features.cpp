@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "planar_sections/features/extract_features.hpp"
+
+namespace planar_sections {
+
+double FeatureWeights::of(FeatureType type) const {
+  switch (type) {
+    case FeatureType::GlobalAxis: return global_axis;
+    case FeatureType::GlobalPca: return global_pca;
+    case FeatureType::SymmetryPlane: return symmetry_plane;
+    case FeatureType::PerpendicularSupport: return perpendicular_support;
+    case FeatureType::SymmetricSupport: return symmetric_support;
+  }
+  return 1.0;
+}
+
+FeatureSet extract_features(const Mesh& mesh, const FeatureOptions& options) {
+  validate_mesh(mesh);
+  FeatureSet set;
+  set.axes = principal_axes(mesh, options.pca);
+  if (options.global_axes) {
+    for (Feature& f : global_axis_features(mesh, options.weights.global_axis)) {
+      set.features.push_back(std::move(f));
+    }
+  }
+  if (options.global_pca) {
+    for (Feature& f : pca_features(mesh, set.axes, options.pca, options.weights.global_pca)) {
+      set.features.push_back(std::move(f));
+    }
+  }
+  if (options.symmetry_planes) {
+    set.symmetries = detect_reflective_symmetries(mesh, set.axes, options.symmetry);
+    for (std::size_t i = 0; i < set.symmetries.size(); ++i) {
+      const SymmetryPlane& s = set.symmetries[i];
+      Feature f = point_feature(FeatureType::SymmetryPlane, s.plane,
+                                options.weights.symmetry_plane, "symmetry (" + s.source + ")");
+      f.score = s.score;
+      f.source = static_cast<int>(i);
+      set.features.push_back(std::move(f));
+    }
+  }
+  return set;
+}
+
+}  // namespace planar_sections

@@ -1,0 +1,141 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "planar_sections/plane_space/greedy_selection.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "planar_sections/errors.hpp"
+
+namespace planar_sections {
+
+namespace {
+
+double coverage_at(const std::vector<BinCoverage>& list, std::int32_t bin) {
+  const auto it = std::lower_bound(list.begin(), list.end(), bin,
+                                   [](const BinCoverage& c, std::int32_t b) { return c.bin < b; });
+  return it != list.end() && it->bin == bin ? it->coverage : 0.0;
+}
+
+SpacePlane reflect(const SpacePlane& plane, const SpacePlane& mirror) {
+  const Eigen::Vector3d m = mirror.normal.normalized();
+  const Eigen::Vector3d n = plane.normal - 2.0 * plane.normal.dot(m) * m;
+  const Eigen::Vector3d x0 = plane.d * plane.normal;
+  const Eigen::Vector3d x1 = x0 - 2.0 * (m.dot(x0) - mirror.d) * m;
+  return canonical({n.normalized(), n.normalized().dot(x1)});
+}
+
+}  // namespace
+
+SelectionResult select_planes(const PlaneSpace& space, std::vector<Feature> features,
+                              const SelectionOptions& options) {
+  if (!std::isfinite(options.threshold) || options.target_planes < 0 || options.max_planes < 0) {
+    throw Error(ErrorCode::InvalidArgument,
+                "selection: the threshold must be finite and the plane counts non-negative");
+  }
+  const double r = space.options().influence_radius;
+  std::vector<double> weights(static_cast<std::size_t>(space.size()), 0.0);
+  std::vector<std::vector<BinCoverage>> cover;
+  std::vector<bool> active;
+  std::vector<bool> spawned;  // a spindle may generate one perpendicular support (4.3.5)
+  auto add_feature = [&](Feature f) {
+    cover.push_back(space.coverage(f));
+    for (const BinCoverage& c : cover.back()) weights[c.bin] += f.weight * c.coverage;
+    features.push_back(std::move(f));
+    active.push_back(true);
+    spawned.push_back(false);
+    return static_cast<int>(features.size()) - 1;
+  };
+  std::vector<Feature> input = std::move(features);
+  features.clear();
+  for (Feature& f : input) add_feature(std::move(f));
+
+  SelectionResult result;
+  result.initial_weights.assign(weights.begin(), weights.end());
+  const int limit = options.target_planes > 0 ? options.target_planes : options.max_planes;
+  const double cos_max = std::cos(options.symmetric_support_max_angle_deg * M_PI / 180.0);
+
+  while (static_cast<int>(result.planes.size()) < limit) {
+    // The heaviest bin; ties to the smaller d, then the lower index.
+    std::int32_t best = -1;
+    double best_w = -1e300;
+    int best_d = 0;
+    for (std::int32_t b = 0; b < space.size(); ++b) {
+      const double w = weights[b];
+      if (w < best_w - options.tie_tolerance) continue;
+      const int d = b % space.num_d();
+      if (w > best_w + options.tie_tolerance || d < best_d) best = b, best_w = w, best_d = d;
+    }
+    if (best < 0) break;
+    if (options.target_planes > 0 ? best_w <= options.tie_tolerance : best_w < options.threshold) {
+      break;
+    }
+    SelectedPlane chosen;
+    chosen.bin = best;
+    chosen.coordinates = space.coordinates(best);
+    chosen.plane = space.plane(best);
+    chosen.weight = best_w;
+    const std::size_t existing = features.size();
+    for (std::size_t i = 0; i < existing; ++i) {
+      if (!active[i]) continue;
+      const double c = coverage_at(cover[i], best);
+      if (c <= 0.0) continue;
+      chosen.covered.push_back({static_cast<int>(i), c});
+      for (const BinCoverage& bc : cover[i]) weights[bc.bin] -= features[i].weight * bc.coverage;
+      active[i] = false;
+    }
+    // Perpendicular supports (4.3.5): n_perp = n_b* × a through the axis point.
+    if (options.perpendicular_supports) {
+      for (const CoveredFeature& cf : chosen.covered) {
+        const Feature& f = features[cf.feature];
+        if (f.form != FeatureForm::Spindle || spawned[cf.feature]) continue;
+        spawned[cf.feature] = true;
+        const Eigen::Vector3d n = chosen.plane.normal.cross(f.axis_direction());
+        if (n.norm() < 1e-9) continue;
+        const Eigen::Vector3d np = n.normalized();
+        Feature s = point_feature(FeatureType::PerpendicularSupport,
+                                  {np, np.dot(f.axis_midpoint())},
+                                  options.perpendicular_support_weight,
+                                  "perpendicular support of " + f.label);
+        s.source = cf.feature;
+        chosen.supports_added.push_back(add_feature(std::move(s)));
+      }
+    }
+    // Symmetric supports (4.3.6): the chosen plane mirrored in each symmetry plane it is not
+    // almost perpendicular to, unless that plane is already chosen or supported.
+    if (options.symmetric_supports) {
+      for (std::size_t i = 0; i < existing; ++i) {
+        const Feature& sym = features[i];
+        if (sym.type != FeatureType::SymmetryPlane) continue;
+        const SpacePlane mirror{sym.normal, sym.d};
+        if (std::abs(mirror.normal.dot(chosen.plane.normal)) <= cos_max) continue;
+        if (plane_distance(mirror, chosen.plane) < r) continue;
+        const SpacePlane reflected = reflect(chosen.plane, mirror);
+        bool present = plane_distance(reflected, chosen.plane) < r;
+        for (const SelectedPlane& p : result.planes) {
+          present |= plane_distance(reflected, p.plane) < r;
+        }
+        for (std::size_t j = existing; j < features.size(); ++j) {
+          present |= features[j].type == FeatureType::SymmetricSupport &&
+                     plane_distance(reflected, {features[j].normal, features[j].d}) < r;
+        }
+        for (std::size_t j = 0; j < existing; ++j) {
+          present |= features[j].type == FeatureType::SymmetricSupport && active[j] &&
+                     plane_distance(reflected, {features[j].normal, features[j].d}) < r;
+        }
+        if (present) continue;
+        Feature s = point_feature(FeatureType::SymmetricSupport, reflected,
+                                  options.symmetric_support_weight,
+                                  "mirror of plane " + std::to_string(result.planes.size() + 1) +
+                                      " in " + sym.label);
+        s.source = static_cast<int>(i);
+        chosen.supports_added.push_back(add_feature(std::move(s)));
+      }
+    }
+    result.planes.push_back(std::move(chosen));
+  }
+  result.features = std::move(features);
+  return result;
+}
+
+}  // namespace planar_sections

@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "planar_sections/plane_space/minimal_sections.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+namespace planar_sections {
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+MpsResult generate_minimal_sections(const Mesh& mesh, const MpsOptions& options) {
+  const auto t_start = std::chrono::steady_clock::now();
+  MpsResult result;
+  result.normalization = normalize_to_unit_cube(mesh);
+  const Mesh& unit = result.normalization.mesh;
+  const PlaneSpace space(options.plane_space);  // validates before the expensive stages
+
+  auto t0 = std::chrono::steady_clock::now();
+  FeatureSet set = extract_features(unit, options.features);
+  result.timings.features_s = seconds_since(t0);
+  result.axes = set.axes;
+  result.symmetries = set.symmetries;
+
+  SelectionOptions sel = options.selection;
+  sel.perpendicular_support_weight = options.features.weights.perpendicular_support;
+  sel.symmetric_support_weight = options.features.weights.symmetric_support;
+  t0 = std::chrono::steady_clock::now();
+  SelectionResult selection = select_planes(space, std::move(set.features), sel);
+  result.timings.select_s = seconds_since(t0);  // includes populating the bins
+
+  // The (θ, φ) picture: maximum initial weight over d.
+  result.map_theta = space.num_theta();
+  result.map_phi = space.num_phi();
+  result.weight_map.assign(static_cast<std::size_t>(space.num_theta()) * space.num_phi(), 0.0f);
+  for (std::int32_t b = 0; b < space.size(); ++b) {
+    float& cell = result.weight_map[b / space.num_d()];
+    cell = std::max(cell, selection.initial_weights[b]);
+  }
+
+  t0 = std::chrono::steady_clock::now();
+  const Slicer slicer(unit);
+  for (SelectedPlane& s : selection.planes) {
+    MpsPlane p;
+    p.bin = s.coordinates;
+    p.bin_weight = s.weight;
+    p.covered = std::move(s.covered);
+    // Stay at least as good an explanation as the bin: Σ w c over the covered features.
+    const auto explained = [&](const SpacePlane& plane) {
+      double sum = 0.0;
+      for (const CoveredFeature& c : p.covered) {
+        const Feature& f = selection.features[c.feature];
+        sum += f.weight * feature_coverage(f, plane, space.options().influence_radius);
+      }
+      return sum;
+    };
+    const double at_bin = explained(s.plane);
+    const RefinedPlane refined =
+        refine_plane(slicer, s.plane, options.refinement,
+                     [&](const SpacePlane& q) { return explained(q) >= at_bin - 1e-9; });
+    p.normalized = canonical(refined.plane);
+    p.area = refined.area;
+    p.refined = refined.moved;
+    p.plane = result.normalization.to_model(p.normalized);
+    result.planes.push_back(std::move(p));
+  }
+  result.timings.refine_s = seconds_since(t0);
+  result.features = std::move(selection.features);
+  result.timings.total_s = seconds_since(t_start);
+  return result;
+}
+
+}  // namespace planar_sections

@@ -1,0 +1,223 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Shape features (thesis 4.3), their plane-space forms and distances (4.2.1), normalisation (4.5).
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "mps_shapes.hpp"
+#include "planar_sections/errors.hpp"
+#include "planar_sections/features/extract_features.hpp"
+#include "planar_sections/features/normalization.hpp"
+
+namespace planar_sections {
+namespace {
+
+using namespace test;
+constexpr double kDeg = M_PI / 180.0;
+
+TEST(Normalization, CentresAndScalesToTheUnitCube) {
+  const Mesh m = transformed(box({2.0, 1.0, 0.5}), Eigen::Matrix3d::Identity() * 3.0, {5, -2, 7});
+  const UnitCubeNormalization n = normalize_to_unit_cube(m);
+  const Bounds b = mesh_bounds(n.mesh);
+  EXPECT_NEAR(b.extent().maxCoeff(), 1.0, 1e-12);
+  EXPECT_NEAR(b.center().norm(), 0.0, 1e-12);
+  EXPECT_NEAR(b.extent().y(), 0.5, 1e-12);
+  // Planes go back and forth.
+  const SpacePlane p = canonical({Eigen::Vector3d(1, 2, 2).normalized(), 0.3});
+  const Plane model = n.to_model(p);
+  const SpacePlane back = n.to_normalized(model);
+  EXPECT_LT(plane_distance(p, back), 1e-12);
+  // A vertex on the normalised plane maps to a model point on the model plane.
+  const Eigen::Vector3d x = p.d * p.normal + Eigen::Vector3d(2, -1, 0).normalized().cross(p.normal) * 0.1;
+  EXPECT_NEAR(model.signed_distance(n.to_model(x)), 0.0, 1e-12);
+}
+
+TEST(Normalization, RejectsAPointModel) {
+  Mesh m = cube(1.0);
+  m.vertices.setConstant(2.0);
+  try {
+    normalize_to_unit_cube(m);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::InvalidArgument);
+  }
+}
+
+TEST(PlaneCoordinates, RoundTripPolesAndUnorientedDistance) {
+  for (double theta : {0.0, 0.3, 2.0, 4.0, 6.2}) {
+    for (double phi : {-1.2, -0.4, 0.0, 0.7, 1.5}) {
+      const PlaneSpaceCoordinates c{theta, phi, 0.25};
+      const PlaneSpaceCoordinates back = plane_space_coordinates(plane_from_coordinates(c));
+      EXPECT_NEAR(back.theta, theta, 1e-12);
+      EXPECT_NEAR(back.phi, phi, 1e-12);
+      EXPECT_NEAR(back.d, 0.25, 1e-12);
+    }
+  }
+  // Negative d flips the normal.
+  const PlaneSpaceCoordinates f = plane_space_coordinates({Eigen::Vector3d::UnitX(), -0.2});
+  EXPECT_NEAR(f.theta, M_PI, 1e-12);
+  EXPECT_NEAR(f.d, 0.2, 1e-12);
+  // Every θ at a pole is the same plane.
+  EXPECT_LT(plane_distance(plane_from_coordinates({0.0, M_PI / 2, 0.1}),
+                           plane_from_coordinates({2.5, M_PI / 2, 0.1})), 1e-12);
+  // Eq. 4.1: angle + |Δd|.
+  const SpacePlane a{Eigen::Vector3d::UnitZ(), 0.3};
+  const SpacePlane b{Eigen::Vector3d(std::sin(0.05), 0, std::cos(0.05)), 0.33};
+  EXPECT_NEAR(plane_distance(a, b), 0.05 + 0.03, 1e-12);
+  // (n, d) and (−n, −d) are the same plane; at d = 0, n and −n too.
+  EXPECT_NEAR(plane_distance(a, {-a.normal, -a.d}), 0.0, 1e-12);
+  EXPECT_NEAR(plane_distance({a.normal, 0.0}, {-a.normal, 0.0}), 0.0, 1e-12);
+  // Two parallel planes on either side of the origin: 0.02 apart, not π.
+  EXPECT_NEAR(plane_distance({a.normal, 0.01}, {-a.normal, 0.01}), 0.02, 1e-12);
+}
+
+TEST(FeatureForms, PointCapsuleAndSpindleDistances) {
+  const double r = 0.1;
+  const Feature point = point_feature(FeatureType::SymmetryPlane, {Eigen::Vector3d::UnitX(), 0.2},
+                                      1.0, "p");
+  EXPECT_NEAR(feature_coverage(point, {Eigen::Vector3d::UnitX(), 0.2}, r), 1.0, 1e-12);
+  EXPECT_NEAR(feature_coverage(point, {Eigen::Vector3d::UnitX(), 0.25}, r), 0.5, 1e-12);
+  EXPECT_EQ(feature_coverage(point, {Eigen::Vector3d::UnitX(), 0.31}, r), 0.0);
+
+  // Capsule: any d in range costs nothing, outside it the excess.
+  const Feature capsule = capsule_feature(FeatureType::GlobalAxis, Eigen::Vector3d::UnitZ(), -0.3,
+                                          0.4, 1.0, "c");
+  for (double d : {0.0, 0.2, 0.4}) {
+    EXPECT_NEAR(feature_distance(capsule, {Eigen::Vector3d::UnitZ(), d}), 0.0, 1e-12);
+    EXPECT_NEAR(feature_distance(capsule, {-Eigen::Vector3d::UnitZ(), d * 0.75}), 0.0, 1e-12);
+  }
+  EXPECT_NEAR(feature_distance(capsule, {Eigen::Vector3d::UnitZ(), 0.45}), 0.05, 1e-12);
+  EXPECT_NEAR(feature_distance(capsule, {-Eigen::Vector3d::UnitZ(), 0.35}), 0.05, 1e-12);
+  const Eigen::Vector3d tilted(std::sin(0.04), 0, std::cos(0.04));
+  EXPECT_NEAR(feature_distance(capsule, {tilted, 0.1}), 0.04, 1e-12);
+
+  // Spindle along Z through (0.1, 0, 0): the planes containing it.
+  const Feature spindle = spindle_feature(FeatureType::GlobalPca, {0.1, 0, -0.4}, {0.1, 0, 0.4},
+                                          1.0, "s");
+  EXPECT_NEAR(feature_distance(spindle, {Eigen::Vector3d::UnitX(), 0.1}), 0.0, 1e-9);
+  EXPECT_NEAR(feature_distance(spindle, {Eigen::Vector3d::UnitY(), 0.0}), 0.0, 1e-9);
+  EXPECT_NEAR(feature_distance(spindle, {-Eigen::Vector3d::UnitX(), 0.1}), 0.2, 1e-9);
+  const Eigen::Vector3d diag = Eigen::Vector3d(1, 1, 0).normalized();
+  EXPECT_NEAR(feature_distance(spindle, {diag, diag.dot(Eigen::Vector3d(0.1, 0, 0))}), 0.0, 1e-9);
+  // A plane tilted by a out of the family, through the axis midpoint: distance a.
+  const double a = 0.03;
+  const Eigen::Vector3d n(0, std::cos(a), std::sin(a));
+  EXPECT_NEAR(feature_distance(spindle, {n, 0.0}), a, 1e-6);
+  // Perpendicular to the axis: far.
+  EXPECT_GT(feature_distance(spindle, {Eigen::Vector3d::UnitZ(), 0.0}), 1.5);
+  // The true minimum over the family, not just the angular projection: a brute-force check.
+  const SpacePlane probe{Eigen::Vector3d(0.9, 0.3, 0.05).normalized(), 0.2};
+  double brute = 1e9;
+  for (int i = 0; i < 200000; ++i) {
+    const double psi = 2.0 * M_PI * i / 200000;
+    const Eigen::Vector3d m(std::cos(psi), std::sin(psi), 0.0);
+    brute = std::min(brute, plane_distance({m, m.dot(Eigen::Vector3d(0.1, 0, 0))}, probe));
+  }
+  EXPECT_NEAR(feature_distance(spindle, probe), brute, 1e-6);
+}
+
+TEST(PrincipalAxes, LongCylinderGivesOneSpindleAlongItsAxis) {
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 0).normalized()).toRotationMatrix();
+  const Mesh m = normalize_to_unit_cube(transformed(cylinder(0.1, 1.0, 48), R)).mesh;
+  const PrincipalAxes pa = principal_axes(m);
+  EXPECT_GT(pa.eigenvalues(0), 5.0 * pa.eigenvalues(1));
+  EXPECT_NEAR(std::abs(pa.axes.col(0).dot(R.col(2))), 1.0, 1e-9);
+  const auto f = pca_features(m, pa, {}, 1.0);
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f[0].form, FeatureForm::Spindle);
+  EXPECT_NEAR(std::abs(f[0].axis_direction().dot(R.col(2))), 1.0, 1e-9);
+  // The spindle spans the cylinder's length.
+  const double length = (f[0].axis_end - f[0].axis_start).norm();
+  const double scale = normalize_to_unit_cube(transformed(cylinder(0.1, 1.0, 48), R)).scale;
+  EXPECT_NEAR(length, 2.0 * scale, 1e-9);
+}
+
+TEST(PrincipalAxes, PlateGivesOneCapsuleNormalToIt) {
+  const Mesh m = normalize_to_unit_cube(box({1.0, 0.9, 0.05})).mesh;
+  const PrincipalAxes pa = principal_axes(m);
+  const auto f = pca_features(m, pa, {}, 1.0);
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f[0].form, FeatureForm::Capsule);
+  EXPECT_NEAR(std::abs(f[0].normal.z()), 1.0, 1e-9);
+  EXPECT_NEAR(f[0].d_min, -0.025, 1e-9);
+  EXPECT_NEAR(f[0].d_max, 0.025, 1e-9);
+}
+
+TEST(PrincipalAxes, SphereGivesThreeWorldAlignedCapsules) {
+  const Mesh m = normalize_to_unit_cube(icosphere(1.0, 4)).mesh;
+  const PrincipalAxes pa = principal_axes(m);
+  EXPECT_NEAR(pa.eigenvalues(0), pa.eigenvalues(2), 1e-3 * pa.eigenvalues(0));
+  const auto f = pca_features(m, pa, {}, 1.0);
+  ASSERT_EQ(f.size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(f[i].form, FeatureForm::Capsule);
+    EXPECT_NEAR(f[i].normal.cwiseAbs().maxCoeff(), 1.0, 1e-12);
+  }
+  // Surface centroid and variance of a unit-diameter sphere: r²/3 per axis.
+  EXPECT_NEAR(pa.centroid.norm(), 0.0, 1e-9);
+  EXPECT_NEAR(pa.eigenvalues(1), 0.25 / 3.0, 2e-3);
+}
+
+TEST(GlobalAxes, CapsulesSpanTheModelExtent) {
+  const Mesh m = normalize_to_unit_cube(box({1.0, 0.5, 0.25})).mesh;
+  const auto f = global_axis_features(m, 2.0);
+  ASSERT_EQ(f.size(), 3u);
+  EXPECT_NEAR(f[1].d_min, -0.25, 1e-12);
+  EXPECT_NEAR(f[1].d_max, 0.25, 1e-12);
+  EXPECT_NEAR(f[2].normal.z(), 1.0, 1e-12);
+  EXPECT_EQ(f[0].weight, 2.0);
+}
+
+TEST(ReflectiveSymmetry, MirroredCgalMeshHasItsPlaneFoundWithAGoodScore) {
+  if (!have_data_mesh("bunny00")) GTEST_SKIP() << "run scripts/fetch-meshes.sh";
+  const Mesh bunny = read_mesh(data_mesh("bunny00"));
+  double x = 0.0;
+  // Rotate the pair so the plane is no world plane.
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(0.5, Eigen::Vector3d(0.3, 1, 0.2).normalized()).toRotationMatrix();
+  const Mesh pair = transformed(mirrored_pair(bunny, 0.0, &x), R);
+  const UnitCubeNormalization n = normalize_to_unit_cube(pair);
+  const Plane truth = Plane::from_normal(R * Eigen::Vector3d(x, 0, 0), R.col(0));
+  const SpacePlane expected = n.to_normalized(truth);
+  const FeatureSet set = extract_features(n.mesh);
+  ASSERT_FALSE(set.symmetries.empty());
+  EXPECT_LT(plane_distance(set.symmetries[0].plane, expected), 0.02);
+  EXPECT_GT(set.symmetries[0].score, 0.8);
+  EXPECT_LT(mirrored_mean_distance(n.mesh, expected), 0.002);
+  // The bunny alone is not symmetric.
+  const UnitCubeNormalization alone = normalize_to_unit_cube(bunny);
+  for (const SymmetryPlane& s : extract_features(alone.mesh).symmetries) {
+    ADD_FAILURE() << "unexpected symmetry " << s.source << " score " << s.score;
+  }
+}
+
+TEST(ReflectiveSymmetry, BoxHasItsThreeMidPlanes) {
+  const Mesh m = normalize_to_unit_cube(box({1.0, 0.7, 0.4})).mesh;
+  const auto s = detect_reflective_symmetries(m, principal_axes(m));
+  ASSERT_EQ(s.size(), 3u);
+  for (const SymmetryPlane& p : s) {
+    EXPECT_NEAR(p.score, 1.0, 1e-6);
+    EXPECT_NEAR(p.plane.d, 0.0, 1e-9);
+  }
+  // A plane off the middle is not a symmetry.
+  EXPECT_GT(mirrored_mean_distance(m, {Eigen::Vector3d::UnitX(), 0.1}), 0.04);
+}
+
+TEST(ExtractFeatures, SwitchesAndWeights) {
+  const Mesh m = normalize_to_unit_cube(box({1.0, 0.9, 0.8})).mesh;
+  FeatureOptions o;
+  o.weights.global_axis = 0.5;
+  const FeatureSet all = extract_features(m, o);
+  EXPECT_EQ(all.features.size(), 3u + 3u + 3u);  // XYZ, three PCA capsules, three symmetries
+  EXPECT_EQ(all.features[0].weight, 0.5);
+  o.global_axes = false;
+  o.symmetry_planes = false;
+  const FeatureSet pca = extract_features(m, o);
+  ASSERT_EQ(pca.features.size(), 3u);
+  for (const Feature& f : pca.features) EXPECT_EQ(f.type, FeatureType::GlobalPca);
+}
+
+}  // namespace
+}  // namespace planar_sections
