@@ -21,6 +21,8 @@
 #include "planar_sections/assembly/polygon_booleans.hpp"
 #include "planar_sections/assembly/section_intersection.hpp"
 #include "planar_sections/assembly/slits.hpp"
+// minimal sections (issue 3)
+#include "planar_sections/plane_space/minimal_sections.hpp"
 #include "planar_sections/assembly/stability.hpp"
 // physics (issue 5)
 #include "planar_sections/physics/equilibrium.hpp"
@@ -285,6 +287,128 @@ void bind_assembly(py::module_& m) {
 
 }  // namespace
 // ---- end assembly ---------------------------------------------------------------------------
+
+// ---- Automatic minimal planar sections (issue 3: thesis Chapter 4) -------------------------
+// docs/python-api.md "Minimal sections" and docs/mps.md. Kept in one function.
+namespace {
+
+void bind_mps(py::module_& m) {
+  py::enum_<FeatureType>(m, "FeatureType")
+      .value("GLOBAL_AXIS", FeatureType::GlobalAxis)
+      .value("GLOBAL_PCA", FeatureType::GlobalPca)
+      .value("SYMMETRY_PLANE", FeatureType::SymmetryPlane)
+      .value("PERPENDICULAR_SUPPORT", FeatureType::PerpendicularSupport)
+      .value("SYMMETRIC_SUPPORT", FeatureType::SymmetricSupport);
+  py::enum_<FeatureForm>(m, "FeatureForm")
+      .value("POINT", FeatureForm::Point)
+      .value("CAPSULE", FeatureForm::Capsule)
+      .value("SPINDLE", FeatureForm::Spindle);
+  py::class_<Feature>(m, "Feature", "A shape feature in normalised (unit-cube) coordinates (4.3).")
+      .def_readonly("type", &Feature::type)
+      .def_readonly("form", &Feature::form)
+      .def_property_readonly("type_name", [](const Feature& f) { return feature_type_name(f.type); })
+      .def_property_readonly("form_name", [](const Feature& f) { return feature_form_name(f.form); })
+      .def_readonly("weight", &Feature::weight)
+      .def_readonly("score", &Feature::score)
+      .def_readonly("label", &Feature::label)
+      .def_readonly("source", &Feature::source)
+      .def_property_readonly("normal", [](const Feature& f) { return vec_array(f.normal); })
+      .def_readonly("d", &Feature::d)
+      .def_readonly("d_min", &Feature::d_min)
+      .def_readonly("d_max", &Feature::d_max)
+      .def_property_readonly("axis_start", [](const Feature& f) { return vec_array(f.axis_start); })
+      .def_property_readonly("axis_end", [](const Feature& f) { return vec_array(f.axis_end); });
+  py::class_<SymmetryPlane>(m, "SymmetryPlane")
+      .def_property_readonly("normal", [](const SymmetryPlane& s) { return vec_array(s.plane.normal); })
+      .def_property_readonly("d", [](const SymmetryPlane& s) { return s.plane.d; })
+      .def_readonly("mean_distance", &SymmetryPlane::mean_distance)
+      .def_readonly("score", &SymmetryPlane::score)
+      .def_readonly("source", &SymmetryPlane::source);
+  py::class_<MpsPlane>(m, "MpsPlane", "A chosen plane and why: its bin weight and covered features.")
+      .def_readonly("plane", &MpsPlane::plane)
+      .def_property_readonly("normal", [](const MpsPlane& p) { return vec_array(p.normalized.normal); })
+      .def_property_readonly("d", [](const MpsPlane& p) { return p.normalized.d; })
+      .def_property_readonly("theta", [](const MpsPlane& p) { return p.bin.theta; })
+      .def_property_readonly("phi", [](const MpsPlane& p) { return p.bin.phi; })
+      .def_property_readonly("bin_d", [](const MpsPlane& p) { return p.bin.d; })
+      .def_readonly("bin_weight", &MpsPlane::bin_weight)
+      .def_property_readonly("covered", [](const MpsPlane& p) {
+        py::list out;
+        for (const CoveredFeature& c : p.covered) out.append(py::make_tuple(c.feature, c.coverage));
+        return out;
+      })
+      .def_readonly("area", &MpsPlane::area)
+      .def_readonly("refined", &MpsPlane::refined);
+  py::class_<MpsResult>(m, "MpsResult")
+      .def_readonly("planes", &MpsResult::planes)
+      .def_readonly("features", &MpsResult::features)
+      .def_readonly("symmetries", &MpsResult::symmetries)
+      .def_property_readonly("center", [](const MpsResult& r) { return vec_array(r.normalization.center); })
+      .def_property_readonly("scale", [](const MpsResult& r) { return r.normalization.scale; })
+      .def_property_readonly("eigenvalues", [](const MpsResult& r) { return vec_array(r.axes.eigenvalues); })
+      .def_property_readonly("timings", [](const MpsResult& r) {
+        py::dict d;
+        d["features"] = r.timings.features_s;
+        d["select"] = r.timings.select_s;
+        d["refine"] = r.timings.refine_s;
+        d["total"] = r.timings.total_s;
+        return d;
+      })
+      .def_property_readonly("weight_map", [](const MpsResult& r) {
+        py::array_t<float> a({static_cast<py::ssize_t>(r.map_phi), static_cast<py::ssize_t>(r.map_theta)});
+        std::copy(r.weight_map.begin(), r.weight_map.end(), a.mutable_data());
+        return a;
+      }, "(num_phi, num_theta) float32: max initial bin weight over d; row 0 is φ = −90°.");
+  m.def("generate_minimal_sections",
+        [](const Mesh& mesh, double threshold, int target_planes, bool global_axes,
+           bool global_pca, bool symmetry_planes, bool perpendicular_supports,
+           bool symmetric_supports, bool refine, py::dict weights, double influence_radius,
+           int max_planes) {
+          MpsOptions o;
+          o.selection.threshold = threshold;
+          o.selection.target_planes = target_planes;
+          o.selection.max_planes = max_planes;
+          o.selection.perpendicular_supports = perpendicular_supports;
+          o.selection.symmetric_supports = symmetric_supports;
+          o.features.global_axes = global_axes;
+          o.features.global_pca = global_pca;
+          o.features.symmetry_planes = symmetry_planes;
+          o.refinement.enabled = refine;
+          o.plane_space.influence_radius = influence_radius;
+          for (const auto& [key, value] : weights) {
+            const std::string k = py::str(key);
+            const double w = value.cast<double>();
+            FeatureWeights& fw = o.features.weights;
+            if (k == "global_axis") fw.global_axis = w;
+            else if (k == "global_pca") fw.global_pca = w;
+            else if (k == "symmetry_plane") fw.symmetry_plane = w;
+            else if (k == "perpendicular_support") fw.perpendicular_support = w;
+            else if (k == "symmetric_support") fw.symmetric_support = w;
+            else throw py::value_error("unknown feature type '" + k + "' in weights (global_axis, "
+                                       "global_pca, symmetry_plane, perpendicular_support, "
+                                       "symmetric_support)");
+          }
+          py::gil_scoped_release release;
+          return generate_minimal_sections(mesh, o);
+        },
+        py::arg("mesh"), py::kw_only(), py::arg("threshold") = 1.0, py::arg("target_planes") = 0,
+        py::arg("global_axes") = true, py::arg("global_pca") = true,
+        py::arg("symmetry_planes") = true, py::arg("perpendicular_supports") = true,
+        py::arg("symmetric_supports") = true, py::arg("refine") = true,
+        py::arg("weights") = py::dict(), py::arg("influence_radius") = 0.1,
+        py::arg("max_planes") = 32,
+        "Automatic minimal planar sections (thesis Chapter 4): features, plane-space cover, "
+        "refinement. target_planes > 0 overrides the threshold.");
+  m.def("plane_distance",
+        [](py::object n1, double d1, py::object n2, double d2) {
+          return plane_distance({vec3(n1, "n1").normalized(), d1}, {vec3(n2, "n2").normalized(), d2});
+        },
+        py::arg("n1"), py::arg("d1"), py::arg("n2"), py::arg("d2"),
+        "Eq. 4.1 between the unoriented planes n1·x = d1 and n2·x = d2.");
+}
+
+}  // namespace
+// ---- end minimal sections -------------------------------------------------------------------
 
 // ---- Physics (issue 5: thesis 5.4, Appendix A) --------------------------------------------
 // docs/python-api.md "Physics". SI units (m, kg, N, Pa). Kept in one function.
@@ -677,4 +801,5 @@ PYBIND11_MODULE(_core, m) {
 
   bind_assembly(m);  // issue 4: slits, assembly checks, region offsets
   bind_physics(m);   // issue 5: equilibrium and stress (thesis 5.4, Appendix A)
+  bind_mps(m);       // issue 3: automatic minimal planar sections (thesis Chapter 4)
 }
