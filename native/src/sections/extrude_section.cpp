@@ -66,33 +66,55 @@ Fill split_pinched_vertices(const Fill& fill) {
   return out;
 }
 
+// Directed boundary edges of a counter-clockwise fill: undirected edges used by one triangle.
+std::vector<std::pair<std::int32_t, std::int32_t>> boundary_edges(const Fill& fill) {
+  const Eigen::Index nt = fill.triangles.rows();
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keys;  // (min << 32 | max, 3·t + k)
+  keys.reserve(static_cast<size_t>(3 * nt));
+  for (Eigen::Index t = 0; t < nt; ++t) {
+    for (int k = 0; k < 3; ++k) {
+      auto a = static_cast<std::uint32_t>(fill.triangles(t, k));
+      auto b = static_cast<std::uint32_t>(fill.triangles(t, (k + 1) % 3));
+      if (a > b) std::swap(a, b);
+      keys.emplace_back((std::uint64_t{a} << 32) | b, static_cast<std::uint32_t>(3 * t + k));
+    }
+  }
+  std::sort(keys.begin(), keys.end());
+  std::vector<std::pair<std::int32_t, std::int32_t>> boundary;
+  for (size_t i = 0; i < keys.size(); ++i) {
+    const bool repeated = (i > 0 && keys[i - 1].first == keys[i].first) ||
+                          (i + 1 < keys.size() && keys[i + 1].first == keys[i].first);
+    if (repeated) continue;
+    const auto t = static_cast<Eigen::Index>(keys[i].second / 3);
+    const int k = static_cast<int>(keys[i].second % 3);
+    boundary.emplace_back(fill.triangles(t, k), fill.triangles(t, (k + 1) % 3));
+  }
+  return boundary;
+}
+
+bool has_pinched_vertex(const Fill& fill,
+                        const std::vector<std::pair<std::int32_t, std::int32_t>>& boundary) {
+  std::vector<std::uint8_t> outgoing(static_cast<size_t>(fill.vertices.rows()), 0);
+  for (const auto& e : boundary) {
+    if (++outgoing[static_cast<size_t>(e.first)] > 1) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 Solid extrude_section(const Fill& input, double thickness) {
   if (!std::isfinite(thickness) || thickness <= 0.0) {
     throw Error(ErrorCode::InvalidArgument, "the thickness must be a positive number");
   }
-  const Fill fill = split_pinched_vertices(input);
+  auto boundary = boundary_edges(input);
+  const bool pinched = has_pinched_vertex(input, boundary);
+  const Fill split = pinched ? split_pinched_vertices(input) : Fill{};
+  const Fill& fill = pinched ? split : input;
+  if (pinched) boundary = boundary_edges(fill);
   const Eigen::Index nv = fill.vertices.rows();
   const Eigen::Index nt = fill.triangles.rows();
   const double h = 0.5 * thickness;
-
-  // Boundary edges: directed edges of the (counter-clockwise) fill whose twin is absent.
-  std::vector<std::pair<std::int64_t, std::int64_t>> directed;
-  directed.reserve(static_cast<size_t>(3 * nt));
-  for (Eigen::Index t = 0; t < nt; ++t) {
-    for (int k = 0; k < 3; ++k) {
-      directed.emplace_back(fill.triangles(t, k), fill.triangles(t, (k + 1) % 3));
-    }
-  }
-  std::vector<std::pair<std::int64_t, std::int64_t>> sorted = directed;
-  std::sort(sorted.begin(), sorted.end());
-  std::vector<std::pair<std::int64_t, std::int64_t>> boundary;
-  for (const auto& e : directed) {
-    if (!std::binary_search(sorted.begin(), sorted.end(), std::make_pair(e.second, e.first))) {
-      boundary.push_back(e);
-    }
-  }
 
   Solid s;
   s.vertices.resize(2 * nv, 3);

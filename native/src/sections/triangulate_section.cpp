@@ -11,6 +11,8 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <deque>
+#include <utility>
+#include <vector>
 
 namespace planar_sections {
 
@@ -63,13 +65,33 @@ void mark_domains(Cdt& cdt) {
 }  // namespace
 
 Fill triangulate_section(const std::vector<Contour>& contours) {
-  Cdt cdt;
-  std::vector<K::Point_2> pts;
+  // All points first, in one spatially sorted batch (much faster than one by one), then the
+  // contour edges as constraints between their vertices.
+  std::vector<std::pair<K::Point_2, int>> pts;
   for (const auto& c : contours) {
     if (c.points.rows() < 3) continue;
-    pts.clear();
-    for (Eigen::Index i = 0; i < c.points.rows(); ++i) pts.emplace_back(c.points(i, 0), c.points(i, 1));
-    cdt.insert_constraint(pts.begin(), pts.end(), /*close=*/true);
+    for (Eigen::Index i = 0; i < c.points.rows(); ++i) {
+      pts.emplace_back(K::Point_2(c.points(i, 0), c.points(i, 1)), static_cast<int>(pts.size()));
+    }
+  }
+  Cdt cdt;
+  cdt.insert(pts.begin(), pts.end());
+  std::vector<Cdt::Vertex_handle> handle(pts.size());
+  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
+    handle[static_cast<size_t>(v->info())] = v;
+  }
+  for (size_t i = 0; i < pts.size(); ++i) {  // duplicates of a point share its vertex
+    if (handle[i] == Cdt::Vertex_handle()) handle[i] = cdt.insert(pts[i].first);
+  }
+  size_t first = 0;
+  for (const auto& c : contours) {
+    if (c.points.rows() < 3) continue;
+    const auto n = static_cast<size_t>(c.points.rows());
+    for (size_t i = 0; i < n; ++i) {
+      const auto a = handle[first + i], b = handle[first + (i + 1) % n];
+      if (a != b) cdt.insert_constraint(a, b);
+    }
+    first += n;
   }
   Fill fill;
   if (cdt.dimension() < 2) return fill;
