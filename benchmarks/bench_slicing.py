@@ -28,7 +28,6 @@ sys.path.insert(0, str(ROOT / "addon"))
 import planar_sections  # noqa: E402
 from planar_sections import mesh_transfer, native_module  # noqa: E402
 
-BEGIN, END = "<!-- BEGIN slicing benchmark -->", "<!-- END slicing benchmark -->"
 
 
 def subdivide(vertices, triangles):
@@ -127,65 +126,85 @@ def ms(x):
     return f"{1000 * x:.1f} ms"
 
 
+def write_block(path, name, lines):
+    """Replace (or append) the block between this part's markers in the benchmarks page."""
+    begin, end = f"<!-- BEGIN slicing benchmark: {name} -->", f"<!-- END slicing benchmark: {name} -->"
+    out = pathlib.Path(path)
+    text = out.read_text() if out.exists() else "# Benchmarks\n"
+    block = "\n".join([begin, *lines, end])
+    if begin in text and end in text:
+        text = text[:text.index(begin)] + block + text[text.index(end) + len(end):]
+    else:
+        if "## Slicing" not in text:
+            text = text.rstrip() + "\n\n## Slicing\n"
+        head, _, tail = text.partition("## Slicing\n")
+        text = head + "## Slicing\n\n" + block + "\n" + tail
+    out.write_text(text)
+    print(block)
+
+
+def measured():
+    cpu = platform.processor() or platform.machine()
+    return (f"Measured {time.strftime('%Y-%m-%d')} on {os.cpu_count()} cores ({cpu}), "
+            f"Blender {bpy.app.version_string}, by `make bench` (benchmarks/bench_slicing.py).")
+
+
 def main():
     argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
     parser = argparse.ArgumentParser()
     parser.add_argument("--out", default=str(ROOT / "docs" / "benchmarks.md"))
+    parser.add_argument("--parts", default="planes,drag",
+                        help="comma-separated: planes (1M triangles, 100 planes vs bisect), drag")
     args = parser.parse_args(argv)
+    parts = set(args.parts.split(","))
     planar_sections.register()
     if not native_module.available():
         raise SystemExit(native_module.error)
     bpy.ops.wm.read_factory_settings(use_empty=True)
 
-    big = model(3)
-    ntri = len(big.data.polygons)
-    ours, bisect, points, cut_edges = bench_parallel_planes(big)
-    bpy.data.objects.remove(big)
+    if "planes" in parts:
+        big = model(3)
+        ntri = len(big.data.polygons)
+        ours, bisect, points, cut_edges = bench_parallel_planes(big)
+        bpy.data.objects.remove(big)
+        write_block(args.out, "planes", [
+            measured(),
+            "",
+            f"**100 parallel planes through a {ntri:,}-triangle model** (CGAL camel, midpoint-subdivided 3x):",
+            "",
+            "| | time |",
+            "|---|---|",
+            f"| ours: Blender mesh → numpy (foreach_get, world space) | {ms(ours['transfer'])} |",
+            f"| ours: core Mesh + Slicer (validation, edge adjacency) | {ms(ours['slicer'])} |",
+            f"| ours: 100 sections, contours only ({points:,} contour points) | {ms(ours['contours'])} |",
+            f"| **ours, total to contours** | **{ms(ours['total_contours'])}** |",
+            f"| ours: 100 sections with triangulated 3 mm solids (same Slicer) | {ms(ours['solids'])} |",
+            f"| bisect loop: Blender mesh → bmesh (once) | {ms(bisect['copy'])} |",
+            f"| bisect loop: 100 × bmesh.ops.bisect_plane ({cut_edges:,} cut edges) | {ms(bisect['bisect'])} |",
+            f"| **bisect loop, total** | **{ms(bisect['total'])}** |",
+            "",
+            f"Ratio (bisect loop total / ours total to contours): "
+            f"**{bisect['total'] / ours['total_contours']:.0f}×**; "
+            f"bisect alone against our slicing alone: {bisect['bisect'] / ours['contours']:.0f}×.",
+        ])
 
-    mid = model(2)
-    mtri = len(mid.data.polygons)
-    core_times, update_times = bench_drag(mid)
-
-    cpu = platform.processor() or platform.machine()
-    lines = [
-        BEGIN,
-        f"Measured {time.strftime('%Y-%m-%d')} on {os.cpu_count()} cores ({cpu}), "
-        f"Blender {bpy.app.version_string}, by `make bench` (benchmarks/bench_slicing.py).",
-        "",
-        f"**100 parallel planes through a {ntri:,}-triangle model** (CGAL camel, midpoint-subdivided 3x):",
-        "",
-        "| | time |",
-        "|---|---|",
-        f"| ours: Blender mesh → numpy (foreach_get, world space) | {ms(ours['transfer'])} |",
-        f"| ours: core Mesh + Slicer (validation, edge adjacency) | {ms(ours['slicer'])} |",
-        f"| ours: 100 sections, contours only ({points:,} contour points) | {ms(ours['contours'])} |",
-        f"| **ours, total to contours** | **{ms(ours['total_contours'])}** |",
-        f"| ours: 100 sections with triangulated 3 mm solids (same Slicer) | {ms(ours['solids'])} |",
-        f"| bisect loop: Blender mesh → bmesh (once) | {ms(bisect['copy'])} |",
-        f"| bisect loop: 100 × bmesh.ops.bisect_plane ({cut_edges:,} cut edges) | {ms(bisect['bisect'])} |",
-        f"| **bisect loop, total** | **{ms(bisect['total'])}** |",
-        "",
-        f"Ratio (bisect loop total / ours total to contours): **{bisect['total'] / ours['total_contours']:.0f}×**; "
-        f"bisect alone against our slicing alone: {bisect['bisect'] / ours['contours']:.0f}×.",
-        "",
-        f"**Dragging one section on a {mtri:,}-triangle model** (camel subdivided 2x), {len(core_times)} positions:",
-        "",
-        "| | median | max |",
-        "|---|---|---|",
-        f"| core re-slice (`Slicer.slice_one`, with solid) | {ms(statistics.median(core_times))} | {ms(max(core_times))} |",
-        f"| whole Blender update (move → depsgraph handler → mesh and data written) | "
-        f"{ms(statistics.median(update_times))} | {ms(max(update_times))} |",
-        END,
-    ]
-    out = pathlib.Path(args.out)
-    text = out.read_text() if out.exists() else "# Benchmarks\n\n"
-    block = "\n".join(lines)
-    if BEGIN in text and END in text:
-        text = text[:text.index(BEGIN)] + block + text[text.index(END) + len(END):]
-    else:
-        text = text.rstrip() + "\n\n## Slicing\n\n" + block + "\n"
-    out.write_text(text)
-    print(block)
+    if "drag" in parts:
+        mid = model(2)
+        mtri = len(mid.data.polygons)
+        core_times, update_times = bench_drag(mid)
+        write_block(args.out, "drag", [
+            measured(),
+            "",
+            f"**Dragging one section on a {mtri:,}-triangle model** (camel subdivided 2x), "
+            f"{len(core_times)} positions:",
+            "",
+            "| | median | max |",
+            "|---|---|---|",
+            f"| core re-slice (`Slicer.slice_one`, with solid) | {ms(statistics.median(core_times))} "
+            f"| {ms(max(core_times))} |",
+            f"| whole Blender update (move → depsgraph handler → mesh and data written) | "
+            f"{ms(statistics.median(update_times))} | {ms(max(update_times))} |",
+        ])
 
 
 if __name__ == "__main__":

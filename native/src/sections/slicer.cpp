@@ -35,10 +35,80 @@ struct Slicer::Impl {
     return *tree;
   }
 
-  // All triangles crossing the plane, in one pass.
+  // Triangles bucketed by their height range along one normal, so that a plane dragged along
+  // its normal finds its candidates in one bucket instead of a pass over the mesh.
+  struct HeightIndex {
+    Eigen::Vector3d normal;
+    double low = 0.0, inverse_step = 0.0;
+    std::vector<std::int32_t> start;  // CSR: bucket b holds faces[start[b] .. start[b+1])
+    std::vector<std::int32_t> faces;
+    std::int32_t bucket(double h) const {
+      const double b = std::floor((h - low) * inverse_step);
+      const auto last = static_cast<double>(start.size() - 2);
+      return static_cast<std::int32_t>(std::clamp(b, 0.0, last));
+    }
+  };
+  mutable std::mutex index_mutex;
+  mutable std::shared_ptr<const HeightIndex> height_index;
+  mutable Eigen::Vector3d last_scan_normal = Eigen::Vector3d::Constant(NAN);
+
+  std::shared_ptr<const HeightIndex> build_height_index(const Eigen::Vector3d& n) const {
+    auto index = std::make_shared<HeightIndex>();
+    index->normal = n;
+    const auto nt = static_cast<size_t>(mesh.triangles.rows());
+    std::vector<double> h(static_cast<size_t>(mesh.vertices.rows()));
+    for (Eigen::Index v = 0; v < mesh.vertices.rows(); ++v) {
+      h[static_cast<size_t>(v)] = n.dot(mesh.vertices.row(v).transpose());
+    }
+    const auto [lo_it, hi_it] = std::minmax_element(h.begin(), h.end());
+    const size_t buckets = std::max<size_t>(1, static_cast<size_t>(std::sqrt(static_cast<double>(nt))));
+    index->low = *lo_it;
+    index->inverse_step = *hi_it > *lo_it ? static_cast<double>(buckets) / (*hi_it - *lo_it) : 0.0;
+    index->start.assign(buckets + 1, 0);
+    std::vector<std::pair<std::int32_t, std::int32_t>> range(nt);
+    for (size_t t = 0; t < nt; ++t) {
+      double lo = h[static_cast<size_t>(mesh.triangles(t, 0))], hi = lo;
+      for (int k = 1; k < 3; ++k) {
+        lo = std::min(lo, h[static_cast<size_t>(mesh.triangles(t, k))]);
+        hi = std::max(hi, h[static_cast<size_t>(mesh.triangles(t, k))]);
+      }
+      range[t] = {index->bucket(lo), index->bucket(hi)};
+      for (std::int32_t b = range[t].first; b <= range[t].second; ++b) ++index->start[b + 1];
+    }
+    for (size_t b = 0; b < buckets; ++b) index->start[b + 1] += index->start[b];
+    index->faces.resize(static_cast<size_t>(index->start.back()));
+    std::vector<std::int32_t> fill(index->start.begin(), index->start.end() - 1);
+    for (size_t t = 0; t < nt; ++t) {
+      for (std::int32_t b = range[t].first; b <= range[t].second; ++b) {
+        index->faces[static_cast<size_t>(fill[static_cast<size_t>(b)]++)] = static_cast<std::int32_t>(t);
+      }
+    }
+    return index;
+  }
+
+  // All triangles crossing one plane. The first plane of a normal takes one pass; a second plane
+  // of the same normal in a row (dragging along the normal) builds the height index, and later
+  // ones only look in their bucket. Both ways apply triangle_crosses(), so results are identical.
   std::vector<std::int32_t> scan(const Plane& plane) const {
     const detail::PlaneFunction s(plane);
+    std::shared_ptr<const HeightIndex> index;
+    {
+      std::lock_guard<std::mutex> lock(index_mutex);
+      if (!height_index || height_index->normal != plane.normal) {
+        if (last_scan_normal == plane.normal) height_index = build_height_index(plane.normal);
+        last_scan_normal = plane.normal;
+      }
+      if (height_index && height_index->normal == plane.normal) index = height_index;
+    }
     std::vector<std::int32_t> out;
+    if (index) {
+      const std::int32_t b = index->bucket(s.c);
+      for (std::int32_t i = index->start[b]; i < index->start[b + 1]; ++i) {
+        const std::int32_t t = index->faces[static_cast<size_t>(i)];
+        if (detail::triangle_crosses(mesh, t, s)) out.push_back(t);
+      }
+      return out;
+    }
     const auto nt = static_cast<std::int32_t>(mesh.triangles.rows());
     for (std::int32_t t = 0; t < nt; ++t) {
       if (detail::triangle_crosses(mesh, t, s)) out.push_back(t);

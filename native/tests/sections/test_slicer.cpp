@@ -228,6 +228,25 @@ TEST(Slicer, ManyPlanesAtOnceMatchOneByOne) {
   }
 }
 
+TEST(Slicer, DraggingAlongTheNormalMatchesAFreshSlice) {
+  // Repeated single planes with one normal use the slicer's height index after the first two;
+  // a fresh slicer (one pass) must give the very same sections.
+  const Mesh m = torus(1.0, 0.35, 96, 48);
+  const Slicer dragged(m);
+  const Eigen::Vector3d n = Eigen::Vector3d(0.3, -0.2, 1.0).normalized();
+  for (int i = 0; i < 12; ++i) {
+    const Plane p = Plane::from_normal(n * (-0.4 + 0.07 * i), n);
+    const Section a = dragged.slice(p, options());
+    const Section b = Slicer(m).slice(p, options());
+    ASSERT_EQ(a.contours.size(), b.contours.size()) << i;
+    EXPECT_EQ(a.area, b.area) << i;
+    EXPECT_EQ(a.solid.triangles.rows(), b.solid.triangles.rows()) << i;
+  }
+  // Back to another normal and again.
+  const Plane q = Plane::from_normal({0, 0, 0.1}, {0, 0, 1});
+  EXPECT_EQ(dragged.slice(q, options()).area, Slicer(m).slice(q, options()).area);
+}
+
 TEST(Slicer, SolidIsClosedManifoldOfTheRequestedThickness) {
   const Slicer slicer(torus(1.0, 0.3, 64, 32));
   const double t = 0.05;
