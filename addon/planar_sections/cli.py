@@ -180,6 +180,15 @@ def _import(args, out):
 COMMANDS = {"slice": _slice, "sheets": _sheets, "import": _import}
 
 
+def _generate(args, out):
+    from planar_sections import cli_mps
+
+    return cli_mps.run(args, out)
+
+
+COMMANDS["generate"] = _generate  # issue 3: automatic minimal sections
+
+
 def main(argv):
     from planar_sections import cli_args
 

@@ -1,0 +1,170 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""``bin/planar-sections generate MODEL --style mps [--threshold T | --planes K] --out DIR``:
+automatic minimal planar sections (issue 3, thesis Chapter 4).
+
+Writes DIR/sections.blend (the model and its section objects), DIR/report.json (the planes with
+their bin weights and covered features, the features found per type with their scores, the
+symmetry planes, timings per stage) and DIR/plane_space.png (the (θ, φ) weight map at
+initialisation: θ left to right 0–360°, φ bottom to top −90–90°, black 0 to white the maximum).
+``--style stacked|xyz|radial`` runs the regular slicing of ``slice`` instead.
+"""
+
+import argparse
+import os
+import time
+
+STYLES = ("mps", "stacked", "xyz", "radial")
+
+
+def add_parser(commands, positive_float, positive_int, non_negative_float):
+    parser = commands.add_parser(
+        "generate", help="choose the sections automatically (minimal planar sections)",
+        description="Generate sections of MODEL; --style mps chooses the few planes that cover "
+                    "its shape features (thesis Chapter 4). Writes OUT/sections.blend, "
+                    "OUT/report.json and OUT/plane_space.png.")
+    parser.add_argument("model", metavar="MODEL",
+                        help="a mesh file (.obj .ply .stl .off) or a .blend (see --object)")
+    parser.add_argument("--style", choices=STYLES, default="mps",
+                        help="mps (default), or a regular style as in 'slice'")
+    amount = parser.add_mutually_exclusive_group()
+    amount.add_argument("--threshold", type=non_negative_float,
+                        help="mps: minimum bin weight of a chosen plane (default 1)")
+    amount.add_argument("--planes", type=positive_int, help="mps: choose exactly K planes")
+    amount.add_argument("--count", type=positive_int, help="regular styles: number of sections")
+    amount.add_argument("--spacing", type=positive_float, help="regular styles: spacing")
+    parser.add_argument("--axis", default="Z", choices=("X", "Y", "Z"),
+                        help="regular styles: X, Y or Z (default Z)")
+    parser.add_argument("--no-global-axes", action="store_true",
+                        help="mps: leave out the global X/Y/Z features (rotation invariance)")
+    parser.add_argument("--no-refine", action="store_true",
+                        help="mps: keep the plane-space bins (no area refinement)")
+    parser.add_argument("--thickness", type=positive_float,
+                        help="material thickness in model units (default 1%% of the largest "
+                             "bounding-box extent)")
+    parser.add_argument("--out", required=True, metavar="DIR", help="output folder (created)")
+    parser.add_argument("--object", metavar="NAME",
+                        help="the mesh object in a .blend (optional if it has one mesh)")
+    parser.add_argument("--verbose", action="store_true", default=argparse.SUPPRESS,
+                        help=argparse.SUPPRESS)
+    return parser
+
+
+def _check(args):
+    from planar_sections.cli_args import MODEL_FORMATS, CliError
+
+    extension = os.path.splitext(args.model)[1].lower()
+    if extension not in MODEL_FORMATS:
+        raise CliError(f"unsupported model format '{extension or args.model}' "
+                       f"(use {', '.join(MODEL_FORMATS)})", status=2)
+    if args.object is not None and extension != ".blend":
+        raise CliError("--object only applies to a .blend model", status=2)
+    if args.style == "mps" and (args.count is not None or args.spacing is not None):
+        raise CliError("--count and --spacing apply to the regular styles; use --threshold or "
+                       "--planes with --style mps", status=2)
+    if args.style != "mps" and (args.threshold is not None or args.planes is not None):
+        raise CliError(f"--threshold and --planes apply to --style mps, not {args.style}", status=2)
+    if args.style != "mps" and args.count is None and args.spacing is None:
+        raise CliError(f"--style {args.style} needs --count or --spacing", status=2)
+
+
+def write_weight_map(path, weight_map):
+    """The plane-space picture as a greyscale PNG (Blender's image writer)."""
+    import bpy
+    import numpy as np
+
+    rows, cols = weight_map.shape
+    peak = float(weight_map.max()) or 1.0
+    grey = np.clip(weight_map / peak, 0.0, 1.0).astype(np.float32)
+    rgba = np.empty((rows, cols, 4), dtype=np.float32)
+    rgba[..., 0] = rgba[..., 1] = rgba[..., 2] = grey
+    rgba[..., 3] = 1.0
+    image = bpy.data.images.new("Plane space", cols, rows, alpha=False)
+    try:
+        image.pixels.foreach_set(rgba.ravel())  # row 0 is the bottom row: φ = −90°
+        image.filepath_raw = path
+        image.file_format = 'PNG'
+        image.save()
+    finally:
+        bpy.data.images.remove(image)
+
+
+def run(args, out):
+    import bpy
+    import numpy as np
+    from planar_sections import cli, mps_operator, report
+    from planar_sections.cli_args import CliError
+
+    _check(args)
+    if args.style != "mps":
+        if args.thickness is None:
+            raise CliError(f"--style {args.style} needs --thickness", status=2)
+        return cli._slice(args, out)
+
+    started = time.perf_counter()
+    model = os.path.abspath(args.model)
+    if not os.path.isfile(model):
+        raise CliError(f"model file not found: {args.model}")
+    if model.lower().endswith(".blend"):
+        source = cli._load_blend(model, args.object)
+    else:
+        source = cli._load_mesh_file(model)
+    for obj in bpy.context.selected_objects:
+        obj.select_set(False)
+    source.select_set(True)
+    bpy.context.view_layer.objects.active = source
+    load_s = time.perf_counter() - started
+
+    thickness = args.thickness
+    if thickness is None:
+        corners = np.array([source.matrix_world @ v.co for v in source.data.vertices])
+        extent = float((corners.max(axis=0) - corners.min(axis=0)).max()) if len(corners) else 0.0
+        thickness = max(0.01 * extent, 1e-6)
+    options = dict(thickness=thickness, refine=not args.no_refine,
+                   global_axes=not args.no_global_axes)
+    if args.planes is not None:
+        options.update(mode='COUNT', count=args.planes)
+    else:
+        options.update(mode='THRESHOLD', threshold=1.0 if args.threshold is None else args.threshold)
+    try:
+        bpy.ops.planar_sections.generate_minimal_sections(**options)
+    except (RuntimeError, TypeError) as exc:
+        raise CliError(cli._blender_error(exc)) from None
+    run_info = dict(mps_operator.last_run)
+    if not run_info:
+        raise CliError("no sections were made")
+
+    out_dir = os.path.abspath(args.out)
+    try:
+        os.makedirs(out_dir, exist_ok=True)
+    except OSError as exc:
+        raise CliError(f"cannot create the output folder '{args.out}': {exc.strerror}") from None
+    started_save = time.perf_counter()
+    picture = os.path.join(out_dir, "plane_space.png")
+    write_weight_map(picture, np.asarray(run_info["weight_map"]))
+    blend_path = os.path.join(out_dir, "sections.blend")
+    try:
+        bpy.ops.wm.save_as_mainfile(filepath=blend_path, check_existing=False)
+    except RuntimeError as exc:
+        raise CliError(f"cannot save '{blend_path}': {cli._blender_error(exc)}") from None
+    save_s = time.perf_counter() - started_save
+
+    sections = [report.section_entry(**facts) for facts in run_info["sections"]]
+    facts = run_info["mps"]
+    parameters = {"model": model, "object": source.name, "style": "mps",
+                  "threshold": options.get("threshold"), "planes": args.planes,
+                  "thickness": thickness, "refine": options["refine"],
+                  "global_axes": options["global_axes"]}
+    timings = {"load": load_s, "features": facts["timings"]["features"],
+               "select": facts["timings"]["select"], "refine": facts["timings"]["refine"],
+               "mps": run_info["mps_s"], "slice": run_info["slice_s"],
+               "build_scene": run_info["build_scene_s"], "save": save_s}
+    timings["total"] = time.perf_counter() - started
+    report_path = os.path.join(out_dir, "report.json")
+    document = report.build("generate", parameters, sections, timings,
+                            {"blend": blend_path, "report": report_path, "plane_space": picture})
+    document["mps"] = {key: facts[key] for key in
+                       ("planes", "features", "feature_counts", "symmetries", "normalization")}
+    report.write(report_path, document)
+    out.write(f"planar-sections: {len(sections)} minimal sections of '{source.name}' -> "
+              f"{blend_path}, {report_path}\n")
+    return 0

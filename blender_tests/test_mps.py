@@ -1,0 +1,146 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Generate Minimal Sections (issue 3): the operator, its redo settings, undo, and
+``bin/planar-sections generate --style mps``."""
+
+import json
+import os
+
+import bpy
+import numpy as np
+import pytest
+
+import helpers
+
+
+def mps_sections():
+    return [o for o in helpers.sections_in_scene() if "ps_mps" in o]
+
+
+def test_operator_creates_explained_sections(cow):
+    assert bpy.ops.planar_sections.generate_minimal_sections(thickness=0.01) == {'FINISHED'}
+    sections = mps_sections()
+    assert 2 <= len(sections) <= 10
+    assert {s.users_collection[0].name for s in sections} == {"Sections: cow"}
+    for obj in sections:
+        assert obj.planar_section.source == cow
+        assert obj["ps_mps"]["bin_weight"] >= 1.0
+        assert obj["ps_mps"]["covered"]
+        helpers.assert_closed_solid(obj, 0.01)
+        fresh = helpers.fresh_section(cow, obj.matrix_world, 0.01)
+        assert obj.planar_section.area == pytest.approx(fresh.area, rel=1e-6)
+    assert len(cow.data.polygons) == 5804  # the source is untouched
+    assert set(bpy.context.selected_objects) == set(sections)
+
+
+def test_plane_count_and_world_transform(cow):
+    cow.scale = (2.0, 2.0, 2.0)
+    cow.location = (5.0, 0.0, 1.0)
+    bpy.context.view_layer.update()
+    bpy.ops.planar_sections.generate_minimal_sections(mode='COUNT', count=4, thickness=0.02)
+    sections = mps_sections()
+    assert len(sections) == 4
+    vertices, _ = helpers.world_vertices(cow)
+    low, high = vertices.min(axis=0), vertices.max(axis=0)
+    for obj in sections:
+        origin = np.array(obj.matrix_world)[:3, 3]
+        assert np.all(origin >= low - 1e-6) and np.all(origin <= high + 1e-6)
+
+
+def test_redo_with_another_setting_replaces_the_run_and_undo_restores(cow):
+    helpers.undo_push("before")
+    bpy.ops.planar_sections.generate_minimal_sections('EXEC_DEFAULT', True, mode='COUNT', count=2)
+    assert len(mps_sections()) == 2
+    # What the redo panel does: undo the last run, run again with the changed setting.
+    helpers.undo()
+    assert mps_sections() == []
+    bpy.ops.planar_sections.generate_minimal_sections('EXEC_DEFAULT', True, mode='COUNT', count=3)
+    assert len(mps_sections()) == 3
+    helpers.undo()
+    assert helpers.sections_in_scene() == []
+    assert [o.name for o in bpy.context.scene.objects] == ["cow"]
+
+
+def test_impossible_threshold_is_reported(cow):
+    with pytest.raises(RuntimeError, match="reaches the threshold 100"):
+        bpy.ops.planar_sections.generate_minimal_sections(threshold=100.0)
+    assert helpers.sections_in_scene() == []
+
+
+def test_weights_and_switches_reach_the_core(cow):
+    from planar_sections import mps_operator
+
+    bpy.ops.planar_sections.generate_minimal_sections(
+        global_axes=False, symmetry_planes=False, weight_global_pca=3.0, threshold=1.0)
+    facts = mps_operator.last_run["mps"]
+    types = {f["type"] for f in facts["features"]}
+    assert "global_axis" not in types and "symmetry_plane" not in types
+    assert all(f["weight"] == 3.0 for f in facts["features"] if f["type"] == "global_pca")
+
+
+def cli(*args):
+    return helpers.run([helpers.CLI, *map(str, args)])
+
+
+def test_cli_generate_mps_writes_blend_report_and_picture(tmp_out):
+    out = tmp_out / "cow"
+    result = cli("generate", helpers.mesh_path("cow.off"), "--style", "mps", "--out", out)
+    assert result.returncode == 0, result.stderr
+    assert "minimal sections of 'cow'" in result.stdout
+    with open(os.path.join(out, "report.json"), encoding="utf-8") as handle:
+        report = json.load(handle)
+    assert report["command"] == "generate"
+    assert report["parameters"]["style"] == "mps"
+    mps = report["mps"]
+    assert report["num_sections"] == len(mps["planes"]) >= 2
+    for plane, section in zip(mps["planes"], report["sections"]):
+        assert plane["bin_weight"] >= 1.0
+        total = sum(mps["features"][c["feature"]]["weight"] * c["coverage"] for c in plane["covered"])
+        assert total == pytest.approx(plane["bin_weight"], abs=1e-4)
+        np.testing.assert_allclose(plane["normal"], section["plane"]["normal"], atol=1e-9)
+    assert mps["feature_counts"]["global_axis"] == 3
+    for key in ("features", "select", "refine", "total"):
+        assert report["timings_s"][key] >= 0.0
+    assert os.path.getsize(out / "sections.blend") > 0
+    image = bpy.data.images.load(str(out / "plane_space.png"))
+    assert tuple(image.size) == (180, 91)
+    bpy.data.images.remove(image)
+
+
+def test_cli_generate_plane_count_and_errors(tmp_out):
+    out = tmp_out / "camel"
+    result = cli("generate", helpers.mesh_path("camel.off"), "--planes", 3, "--out", out)
+    assert result.returncode == 0, result.stderr
+    with open(os.path.join(out, "report.json"), encoding="utf-8") as handle:
+        assert json.load(handle)["num_sections"] == 3
+    bad = cli("generate", helpers.mesh_path("camel.off"), "--threshold", 1, "--planes", 2,
+              "--out", out)
+    assert bad.returncode == 2 and "not allowed" in bad.stderr
+    bad = cli("generate", helpers.mesh_path("camel.off"), "--count", 3, "--out", out)
+    assert bad.returncode == 2 and "--style mps" in bad.stderr
+    missing = cli("generate", "nope.off", "--out", out)
+    assert missing.returncode == 1 and "not found" in missing.stderr
+
+
+def test_panel_shows_the_operator_and_the_explanation(cow):
+    class Layout:
+        def __init__(self):
+            self.operators, self.labels = [], []
+
+        def operator(self, idname, **_kwargs):
+            self.operators.append(idname)
+
+        def label(self, text="", **_kwargs):
+            self.labels.append(text)
+
+    from types import SimpleNamespace
+
+    panel = bpy.types.PLANAR_SECTIONS_PT_minimal_sections
+    layout = Layout()
+    panel.draw(SimpleNamespace(layout=layout), bpy.context)
+    assert layout.operators == ["planar_sections.generate_minimal_sections"]
+    assert layout.labels == []
+    bpy.ops.planar_sections.generate_minimal_sections()
+    layout = Layout()
+    panel.draw(SimpleNamespace(layout=layout), bpy.context)  # the first section is active
+    assert layout.labels[0].startswith("Plane 1: bin weight")
+    assert len(layout.labels) >= 2
