@@ -177,7 +177,13 @@ def _import(args, out):
     return cli_import.run(args, out)
 
 
-COMMANDS = {"slice": _slice, "sheets": _sheets, "import": _import}
+def _physics(args, out):
+    from planar_sections import cli_physics
+
+    return cli_physics.run(args, out)
+
+
+COMMANDS = {"slice": _slice, "sheets": _sheets, "import": _import, "physics": _physics}
 
 
 def _generate(args, out):

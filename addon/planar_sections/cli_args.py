@@ -100,6 +100,8 @@ def build_parser():
     cli_sheets.add_parser(commands, _positive_float, _positive_int, _non_negative_float)
     from . import cli_import  # import (issue 5): FlatFab models
     cli_import.add_parser(commands, _positive_float)
+    from . import cli_physics  # physics (issue 5): stress and stability, report + picture
+    cli_physics.add_parser(commands, _positive_float, _non_negative_float)
     from . import cli_mps  # generate (issue 3): automatic minimal sections
     cli_mps.add_parser(commands, _positive_float, _positive_int, _non_negative_float)
     return parser

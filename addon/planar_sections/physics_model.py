@@ -66,6 +66,7 @@ class PhysicsResult:
     segments: np.ndarray = None                        # (k,6) scene units, p0|p1
     ratios: np.ndarray = None                          # (k,)
     segment_plates: np.ndarray = None                  # (k,) int
+    normals: np.ndarray = None                         # (k,3) plate normal × half thickness
     iterations: int = 0
     converged: bool = False
     residual: float = 0.0
@@ -218,6 +219,7 @@ def simulate(core, plates, loads, mat, *, unit_scale=1.0, gravity=(0.0, 0.0, -9.
     result.segments = np.zeros((0, 6))
     result.ratios = np.zeros(0)
     result.segment_plates = np.zeros(0, dtype=np.int32)
+    result.normals = np.zeros((0, 3))
     if not eq.stable:
         result.timings = {"build": build_s, "solve": solve_s, "stress": 0.0,
                           "total": time.perf_counter() - started}
@@ -250,6 +252,10 @@ def simulate(core, plates, loads, mat, *, unit_scale=1.0, gravity=(0.0, 0.0, -9.
     result.segments = np.asarray(segments) * inv
     result.ratios = np.array(ratios)
     result.segment_plates = np.array(seg_plates)
+    normals = np.array([np.asarray(p.normal, dtype=np.float64) for p in plates]).reshape(-1, 3)
+    normals /= np.maximum(np.linalg.norm(normals, axis=1), 1e-300)[:, None]
+    half = 0.5 * mat.thickness * inv
+    result.normals = normals[result.segment_plates] * half if len(result.ratios) else np.zeros((0, 3))
     failing = [c for c in stress.cross_sections if c.ratio >= 1.0]
     failing.sort(key=lambda c: -c.ratio)
     result.failing = [{

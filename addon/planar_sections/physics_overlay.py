@@ -13,15 +13,18 @@ _handle = None
 _batches = {}   # scene name -> (result id, shader, batch, uses polyline uniforms)
 
 
-def line_arrays(result):
-    """(positions (2k,3) float32, colours (2k,4) float32) of a result's cross-sections, the
-    weakest drawn first so the most stressed lie on top."""
+def line_arrays(result, lift=1.05):
+    """(positions (4k,3) float32, colours (4k,4) float32) of a result's cross-sections, each
+    drawn on both faces of its plate (the chords lie in the mid-plane, inside the solid), the
+    weakest first so that the most stressed lie on top."""
     if result is None or result.segments is None or len(result.segments) == 0:
         return np.zeros((0, 3), np.float32), np.zeros((0, 4), np.float32)
     order = np.argsort(result.ratios, kind="stable")
-    segments = np.asarray(result.segments)[order]
-    positions = segments.reshape(-1, 3).astype(np.float32)
-    colours = np.repeat(physics_model.stress_colors(np.asarray(result.ratios)[order]), 2, axis=0)
+    segments = np.asarray(result.segments)[order].reshape(-1, 2, 3)
+    offset = (np.asarray(result.normals)[order] * lift)[:, None, :]
+    both = np.concatenate([segments + offset, segments - offset], axis=1)  # (k, 4, 3)
+    positions = both.reshape(-1, 3).astype(np.float32)
+    colours = np.repeat(physics_model.stress_colors(np.asarray(result.ratios)[order]), 4, axis=0)
     return positions, colours
 
 

@@ -50,53 +50,54 @@ class PLANAR_SECTIONS_PT_physics(bpy.types.Panel):
         if weights:
             total = sum(w.planar_weight.mass for w in weights)
             layout.label(text=f"{len(weights)} weights, {total:g} kg", icon='EMPTY_SINGLE_ARROW')
-        self.draw_result(layout, scene)
+        draw_result(layout, scene)
 
-    @staticmethod
-    def draw_result(layout, scene):
-        error = physics_run.errors.get(scene.name_full)
-        if error:
-            box = layout.box()
-            box.alert = True
-            box.label(text=f"Cannot simulate: {error}", icon='ERROR')
-            return
-        result = physics_run.results.get(scene.name_full)
-        if result is None:
-            return
+
+def draw_result(layout, scene):
+    """The last result of the scene: unstable, or ratios and the places that break."""
+    error = physics_run.errors.get(scene.name_full)
+    if error:
         box = layout.box()
-        if not result.stable:
-            box.alert = True
-            box.label(text="Unstable: not simulated", icon='ERROR')
-            box.label(text=result.problem)
-            for title, names in (("Floating", result.floating), ("Falls over", result.tipping)):
-                if names:
-                    box.label(text=f"{title}: {', '.join(names[:MAX_LISTED])}"
-                                   + (" …" if len(names) > MAX_LISTED else ""))
-            return
-        holds = result.max_ratio < 1.0
-        box.alert = not holds
-        box.label(text=physics_run.summary(result), icon='CHECKMARK' if holds else 'ERROR')
-        box.label(text=f"{1000 * result.timings.get('total', 0.0):.1f} ms, "
-                       f"{len(result.names)} sections, {len(result.joints)} joints")
-        ranked = sorted(zip(result.names, result.max_ratios), key=lambda item: -item[1])
+        box.alert = True
+        box.label(text=f"Cannot simulate: {error}", icon='ERROR')
+        return
+    result = physics_run.results.get(scene.name_full)
+    if result is None:
+        return
+    box = layout.box()
+    if not result.stable:
+        box.alert = True
+        box.label(text="Unstable: not simulated", icon='ERROR')
+        box.label(text=result.problem)
+        for title, names in (("Floating", result.floating), ("Falls over", result.tipping)):
+            if names:
+                box.label(text=f"{title}: {', '.join(names[:MAX_LISTED])}"
+                               + (" …" if len(names) > MAX_LISTED else ""))
+        return
+    holds = result.max_ratio < 1.0
+    box.alert = not holds
+    box.label(text=physics_run.summary(result), icon='CHECKMARK' if holds else 'ERROR')
+    box.label(text=f"{1000 * result.timings.get('total', 0.0):.1f} ms, "
+                   f"{len(result.names)} sections, {len(result.joints)} joints")
+    ranked = sorted(zip(result.names, result.max_ratios), key=lambda item: -item[1])
+    column = box.column(align=True)
+    column.label(text="Maximum stress / limit:")
+    for name, ratio in ranked[:MAX_LISTED]:
+        row = column.row()
+        row.alert = ratio >= 1.0
+        row.label(text=name)
+        row.label(text=f"{ratio:.2f}")
+    if len(ranked) > MAX_LISTED:
+        column.label(text=f"… {len(ranked) - MAX_LISTED} more")
+    if result.failing:
         column = box.column(align=True)
-        column.label(text="Maximum stress / limit:")
-        for name, ratio in ranked[:MAX_LISTED]:
-            row = column.row()
-            row.alert = ratio >= 1.0
-            row.label(text=name)
-            row.label(text=f"{ratio:.2f}")
-        if len(ranked) > MAX_LISTED:
-            column.label(text=f"… {len(ranked) - MAX_LISTED} more")
-        if result.failing:
-            column = box.column(align=True)
-            column.alert = True
-            column.label(text="Breaks at:", icon='ERROR')
-            for place in result.failing[:MAX_LISTED]:
-                where = f" near '{place['joint_with']}'" if place["joint_with"] else ""
-                column.label(text=f"{place['section']}{where}: {place['ratio']:.2f}×")
-            if len(result.failing) > MAX_LISTED:
-                column.label(text=f"… {len(result.failing) - MAX_LISTED} more cross-sections")
+        column.alert = True
+        column.label(text="Breaks at:", icon='ERROR')
+        for place in result.failing[:MAX_LISTED]:
+            where = f" near '{place['joint_with']}'" if place["joint_with"] else ""
+            column.label(text=f"{place['section']}{where}: {place['ratio']:.2f}×")
+        if len(result.failing) > MAX_LISTED:
+            column.label(text=f"… {len(result.failing) - MAX_LISTED} more cross-sections")
 
 
 classes = (PLANAR_SECTIONS_PT_physics,)
