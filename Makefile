@@ -28,7 +28,7 @@ build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j$(JOBS)
 
 demo: build
-	bin/planar-sections slice data/models/elephant.off --style xyz --count 4 --thickness 0.02 --out $(OUT)/demo
+	bin/planar-sections slice data/models/elephant.off --up Y --style xyz --count 4 --thickness 0.02 --out $(OUT)/demo
 	@echo "demo: outputs in $(OUT)/demo (sections.blend, report.json)"
 
 test: build meshes

@@ -155,3 +155,28 @@ def test_help_lists_the_sub_commands():
     assert result.returncode == 0
     assert "slice" in result.stdout and "usage: planar-sections" in result.stdout
     assert "Blender" not in result.stdout.splitlines()[0]  # Blender's banner stays hidden
+
+
+ELEPHANT = os.path.join(helpers.ROOT, "data", "models", "elephant.off")
+
+
+def test_up_axis_turns_a_y_up_file_to_z_up(tmp_out):
+    # Stacked planes along Z: their offsets span the model's Z extent, which for --up Y is
+    # the file's Y extent (the elephant is 1.0 long along Y and 0.6 along Z in its file).
+    core = helpers.core()
+    lo, hi = core.read_mesh(ELEPHANT).bounds()
+    spans = {}
+    for up in ("Z", "Y"):
+        out = tmp_out / f"up_{up}"
+        result = cli("slice", ELEPHANT, "--up", up, "--style", "stacked",
+                     "--count", 2, "--axis", "Z", "--thickness", 0.01, "--out", out)
+        assert result.returncode == 0, result.stderr
+        report = read_report(out)
+        assert report["parameters"]["up"] == up
+        z = [s["plane"]["origin"][2] for s in report["sections"]]
+        spans[up] = 2 * (max(z) - min(z))  # planes at 1/4 and 3/4 of the extent
+    assert spans["Z"] == pytest.approx(hi[2] - lo[2], rel=1e-6)
+    assert spans["Y"] == pytest.approx(hi[1] - lo[1], rel=1e-6)
+    assert_one_line_error(cli("slice", tmp_out / "up_Y" / "sections.blend", "--up", "Y",
+                              "--style", "xyz", "--count", 1, "--thickness", 0.01,
+                              "--out", tmp_out / "x"), "--up")

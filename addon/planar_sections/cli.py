@@ -43,13 +43,25 @@ def _ensure_addon():
 
     if not hasattr(bpy.types.Object, "planar_section"):
         planar_sections.register()
+    # Re-running a command into the same folder replaces its .blend without a .blend1 backup.
+    bpy.context.preferences.filepaths.save_version = 0
     if not native_module.available():
         from planar_sections.cli_args import CliError
         raise CliError(native_module.error)
     return native_module.core
 
 
-def _load_mesh_file(path):
+# Rotations taking a file's up axis to Blender's Z (Y up as Blender's OBJ importer reads it).
+_UP_TO_Z = {
+    "Z": ((1, 0, 0), (0, 1, 0), (0, 0, 1)),
+    "Y": ((1, 0, 0), (0, 0, -1), (0, 1, 0)),
+    "X": ((0, 1, 0), (0, 0, 1), (1, 0, 0)),
+}
+
+
+def _load_mesh_file(path, up="Z"):
+    """A mesh object from a mesh file, turned so that the file's `up` axis becomes Z."""
+    import numpy as np
     import bpy
     from planar_sections import mesh_transfer, native_module
     from planar_sections.cli_args import CliError
@@ -63,7 +75,8 @@ def _load_mesh_file(path):
     if mesh.num_triangles == 0:
         raise CliError(f"model '{path}' has no triangles")
     name = os.path.splitext(os.path.basename(path))[0] or "Model"
-    data = mesh_transfer.mesh_from_arrays(name, mesh.vertices, mesh.triangles)
+    vertices = np.asarray(mesh.vertices) @ np.array(_UP_TO_Z[up], dtype=np.float64).T
+    data = mesh_transfer.mesh_from_arrays(name, vertices, mesh.triangles)
     obj = bpy.data.objects.new(name, data)
     bpy.context.scene.collection.objects.link(obj)
     return obj
@@ -114,7 +127,7 @@ def _slice(args, out):
     if model.lower().endswith(".blend"):
         source = _load_blend(model, args.object)
     else:
-        source = _load_mesh_file(model)
+        source = _load_mesh_file(model, args.up)
     for obj in bpy.context.selected_objects:
         obj.select_set(False)
     source.select_set(True)
@@ -152,7 +165,7 @@ def _slice(args, out):
     sections = [report.section_entry(**facts) for facts in run["sections"]]
     report_path = os.path.join(out_dir, "report.json")
     parameters = {
-        "model": model, "object": source.name, "style": args.style, "axis": args.axis,
+        "model": model, "object": source.name, "up": args.up, "style": args.style, "axis": args.axis,
         "count": args.count, "spacing": args.spacing, "thickness": args.thickness,
     }
     timings = {"load": load_s, "slice": run["slice_s"], "build_scene": run["build_scene_s"],

@@ -93,6 +93,9 @@ def build_parser():
     slice_.add_argument("--out", required=True, metavar="DIR", help="output folder (created)")
     slice_.add_argument("--object", metavar="NAME",
                         help="the mesh object to slice in a .blend (optional if it has one mesh)")
+    slice_.add_argument("--up", type=_axis, default="Z",
+                        help="the mesh file's up axis, turned to Blender's Z (default Z; "
+                             "Y for Y-up files such as the CGAL meshes)")
     slice_.add_argument("--verbose", action="store_true", default=argparse.SUPPRESS,
                         help=argparse.SUPPRESS)
 
@@ -117,4 +120,6 @@ def parse(argv):
                            f"(use {', '.join(MODEL_FORMATS)})", status=2)
         if args.object is not None and extension != ".blend":
             raise CliError("--object only applies to a .blend model", status=2)
+        if args.up != "Z" and extension == ".blend":
+            raise CliError("--up only applies to a mesh file", status=2)
     return args
