@@ -24,6 +24,7 @@ add_library(planar_sections_core STATIC
   src/assembly/slits.cpp
   src/assembly/assembly_checks.cpp
   src/assembly/stability.cpp
+  src/sheets/nest_parts.cpp
   # physics (issue 5: equilibrium, plate stress)
   src/physics/material.cpp
   src/physics/plate_assembly.cpp
@@ -49,6 +50,15 @@ target_link_libraries(planar_sections_core PUBLIC Eigen3::Eigen PRIVATE CGAL::CG
 target_include_directories(planar_sections_core PRIVATE ${POLYCLIPPING_INCLUDE_DIR})
 target_link_libraries(planar_sections_core PRIVATE ${POLYCLIPPING_LIBRARY})
 target_compile_options(planar_sections_core PRIVATE -Wall -Wextra)
+# libnest2d (Debian's libnest2d-dev, header-only; Clipper geometry, NLopt optimiser) for true-shape
+# nesting of cut-sheet parts; only src/sheets/nest_parts.cpp includes it.
+find_path(LIBNEST2D_INCLUDE_DIR libnest2d/libnest2d.hpp REQUIRED)
+find_library(NLOPT_LIBRARY nlopt REQUIRED)
+set_source_files_properties(src/sheets/nest_parts.cpp PROPERTIES COMPILE_DEFINITIONS
+  "LIBNEST2D_THREADING_std;LIBNEST2D_GEOMETRIES_clipper;LIBNEST2D_OPTIMIZER_nlopt"
+  COMPILE_OPTIONS "-Wno-unused-parameter;-Wno-sign-compare;-Wno-deprecated-copy")
+target_include_directories(planar_sections_core PRIVATE ${LIBNEST2D_INCLUDE_DIR})
+target_link_libraries(planar_sections_core PRIVATE ${NLOPT_LIBRARY})
 
 if(PS_BUILD_TESTS)
   find_package(GTest REQUIRED)
@@ -67,6 +77,7 @@ if(PS_BUILD_TESTS)
     tests/assembly/test_slits.cpp
     tests/assembly/test_assembly_checks.cpp
     tests/assembly/test_stability.cpp
+    tests/sheets/test_nest_parts.cpp
     # physics (issue 5)
     tests/physics/test_equilibrium.cpp
     tests/physics/test_plate_stress.cpp

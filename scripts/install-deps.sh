@@ -9,6 +9,7 @@ PKGS=(
   libgtest-dev libgmock-dev
   blender xvfb xauth
   libpolyclipping-dev python3-ezdxf librsvg2-bin
+  libnest2d-dev libnlopt-cxx-dev
 )
 missing=()
 for p in "${PKGS[@]}"; do

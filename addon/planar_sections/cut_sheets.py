@@ -8,11 +8,12 @@ The pipeline (thesis Sections 3.1.6, 5.5.2 and 7.3; docs/fabrication.md):
    thickness + clearance, wider for non-orthogonal joints); outlines are converted to mm.
 2. Kerf: the cut path is the slotted region grown by half the kerf (``core.offset_region``,
    Clipper): outlines move outward, holes and slits inward, so the part comes out true to size.
-3. ``layout``: every part is turned to the angle (in ``rotation_step`` steps) that gives the
-   smallest bounding box, then the boxes are packed onto sheets by first-fit decreasing-height
-   shelf packing (with a 90 degree turn when that fits). Boxes never overlap (so parts never
-   do) and never leave the sheet's margin. It is a simple packer, not true-shape nesting: see
-   docs/fabrication.md.
+3. ``layout``: parts are nested onto as few sheets as possible (``nesting="libnest2d"``, the
+   default: ``core.nest_parts``, libnest2d's no-fit-polygon placer on the parts' convex hulls,
+   turned in ``rotation_step`` steps), or (``nesting="shelf"``, and as a fallback) every part is
+   turned to the angle that gives the smallest bounding box and the boxes are packed by
+   first-fit decreasing-height shelves (with a 90 degree turn when that fits). Either way parts
+   never overlap and never leave the sheet's margin; see docs/fabrication.md.
 4. ``sheet_entities``: what to draw, in laser-safe order: holes, then slits (each in its
    partner's colour, numbered with the joint number on both parts), then the outline that
    contains them; labels last, on an engraving layer, in a single-stroke font.
@@ -43,6 +44,7 @@ MATERIAL_PRESETS = {
     "PAPER": ("paper (160 g/m2)", 0.2, 0.1, 0.1),
 }
 
+NESTING_METHODS = ("libnest2d", "shelf")
 ENGRAVE_COLOUR = "#0000ff"
 OUTLINE_LAYER, HOLE_LAYER, SLIT_LAYER, ENGRAVE_LAYER = "CUT_OUTLINE", "CUT_HOLES", "CUT_SLITS", "ENGRAVE"
 
@@ -61,6 +63,7 @@ class SheetSettings:
     labels: bool = True
     label_height: float = 4.0    # cap height of engraved labels
     rotation_step: float = 15.0  # degrees tried when turning parts for nesting (0: no turning)
+    nesting: str = "libnest2d"   # "libnest2d" (hull no-fit-polygon nesting) or "shelf" (boxes)
 
     @classmethod
     def from_preset(cls, name, **overrides):
@@ -89,6 +92,9 @@ class SheetSettings:
         if 2 * self.margin >= min(self.sheet_width, self.sheet_height):
             raise CutSheetError(f"a margin of {self.margin} mm leaves no room on a "
                                 f"{self.sheet_width} x {self.sheet_height} mm sheet")
+        if self.nesting not in NESTING_METHODS:
+            raise CutSheetError(f"nesting must be one of {', '.join(NESTING_METHODS)}, "
+                                f"got {self.nesting!r}")
         if self.kerf >= self.thickness + self.clearance:
             raise CutSheetError(f"a kerf of {self.kerf} mm would close slits of "
                                 f"{self.thickness + self.clearance} mm")
@@ -280,6 +286,13 @@ def layout(core, records, settings):
                 f"sheet with {settings.margin:g} mm margins")
         p.angle = a % 360.0
         boxes.append((p, lo, w, h))
+    if settings.nesting == "libnest2d" and hasattr(core, "nest_parts"):
+        try:
+            members = _nest(core, parts, settings, uw, uh)
+            return Layout(settings=settings, parts=parts, sheets=members, joints=joints,
+                          warnings=warnings)
+        except core.Error as exc:  # fall back to the shelf packer, and say so
+            warnings.append(f"libnest2d nesting failed ({exc}); parts packed in shelves")
     # First-fit decreasing height shelves.
     order = sorted(range(len(boxes)), key=lambda k: (-round(boxes[k][3], 6), -round(boxes[k][2], 6), k))
     sheets = []      # per sheet: list of shelves [y, height, x_next]
@@ -311,6 +324,30 @@ def layout(core, records, settings):
     for m in members:
         m.sort()
     return Layout(settings=settings, parts=parts, sheets=members, joints=joints, warnings=warnings)
+
+
+def _nest(core, parts, settings, uw, uh):
+    """libnest2d nesting of the kerf-compensated parts (core.nest_parts); sets every part's
+    sheet, angle and offset; returns the part indices per sheet."""
+    options = core.NestOptions()
+    options.width, options.height, options.spacing = uw, uh, settings.spacing
+    step = settings.rotation_step
+    options.rotations = max(1, int(round(360.0 / step))) if step > 0 else 1
+    result = core.nest_parts([[np.ascontiguousarray(r) for r in p.cut_rings] for p in parts],
+                             options)
+    members = [[] for _ in range(result.num_sheets)]
+    for p, placement in zip(parts, result.placements):
+        p.sheet = int(placement.sheet)
+        p.angle = math.degrees(placement.angle) % 360.0
+        p.offset = np.asarray(placement.translation, dtype=np.float64) + settings.margin
+        members[p.sheet].append(p.index)
+    members = [m for m in members if m]
+    renumber = {old: new for new, old in enumerate(sorted({p.sheet for p in parts}))}
+    for p in parts:
+        p.sheet = renumber[p.sheet]
+    for m in members:
+        m.sort()
+    return members
 
 
 @dataclasses.dataclass

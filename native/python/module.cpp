@@ -24,6 +24,7 @@
 // minimal sections (issue 3)
 #include "planar_sections/plane_space/minimal_sections.hpp"
 #include "planar_sections/assembly/stability.hpp"
+#include "planar_sections/sheets/nest_parts.hpp"
 // physics (issue 5)
 #include "planar_sections/physics/equilibrium.hpp"
 #include "planar_sections/physics/material.hpp"
@@ -283,6 +284,36 @@ void bind_assembly(py::module_& m) {
         py::arg("min_margin") = 0.0,
         "Centre of mass against the hull of the ground contacts, sections clamped at the ground "
         "(None: the lowest point) (3.1.6, 5.5.1).");
+
+  // Nesting of cut-sheet parts (libnest2d), issue 4.
+  py::class_<NestOptions>(m, "NestOptions")
+      .def(py::init<>())
+      .def_readwrite("width", &NestOptions::width)
+      .def_readwrite("height", &NestOptions::height)
+      .def_readwrite("spacing", &NestOptions::spacing)
+      .def_readwrite("rotations", &NestOptions::rotations)
+      .def_readwrite("tolerance", &NestOptions::tolerance)
+      .def_readwrite("accuracy", &NestOptions::accuracy);
+  py::class_<PartPlacement>(m, "PartPlacement")
+      .def_readonly("sheet", &PartPlacement::sheet)
+      .def_readonly("angle", &PartPlacement::angle)
+      .def_property_readonly("translation", [](const PartPlacement& p) {
+        return py::array(py::cast(Eigen::Vector2d(p.translation)));
+      });
+  py::class_<NestResult>(m, "NestResult")
+      .def_readonly("num_sheets", &NestResult::num_sheets)
+      .def_readonly("placements", &NestResult::placements);
+  m.def("nest_parts",
+        [](py::object parts, const NestOptions& o) {
+          std::vector<Rings> in;
+          for (const auto& part : py::reinterpret_borrow<py::iterable>(parts))
+            in.push_back(rings_arg(part, "ring"));
+          py::gil_scoped_release release;
+          return nest_parts(in, o);
+        },
+        py::arg("parts"), py::arg("options") = NestOptions(),
+        "Parts (lists of rings (k,2)) nested onto sheets by libnest2d: sheet point = "
+        "R(angle) part point + translation; never overlapping, never outside (5.5, 7.3).");
 }
 
 }  // namespace
