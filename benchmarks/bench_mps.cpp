@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // MPS benchmark and explainer (issue 3), run by hand:
-//   build/native/bench_mps data/meshes/cow.off [more.off ...] [--mirror] [--no-axes]
+//   build/native/bench_mps data/meshes/cow.off [more.off ...] [--mirror] [--no-axes] [--segments]
 // Prints, per model: faces, time per stage, features per type, and every chosen plane with its
 // bin weight and covered features. See docs/mps.md and docs/benchmarks.md.
 #include <chrono>
@@ -20,11 +20,12 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--mirror")) mirror = true;
     if (!std::strcmp(argv[i], "--no-axes")) no_axes = true;
     if (!std::strcmp(argv[i], "--quiet")) verbose = false;
+    if (!std::strcmp(argv[i], "--segments")) o.features.segments = true;
     if (!std::strcmp(argv[i], "--threshold") && i + 1 < argc) o.selection.threshold = std::atof(argv[++i]);
   }
   o.features.global_axes = !no_axes;
-  std::printf("| model | faces | features | symmetries | planes | features s | select s | refine s | total s |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| model | faces | features | symmetries | segments | planes | features s | select s | refine s | total s |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   for (int i = 1; i < argc; ++i) {
     if (argv[i][0] == '-') {
       if (!std::strcmp(argv[i], "--threshold")) ++i;
@@ -41,8 +42,9 @@ int main(int argc, char** argv) {
     for (const Feature& f : r.features) {
       initial += f.type != FeatureType::PerpendicularSupport && f.type != FeatureType::SymmetricSupport;
     }
-    std::printf("| %s | %ld | %d | %zu | %zu | %.3f | %.3f | %.3f | %.3f |\n", name.c_str(),
-                static_cast<long>(m.triangles.rows()), initial, r.symmetries.size(), r.planes.size(),
+    std::printf("| %s | %ld | %d | %zu | %d | %zu | %.3f | %.3f | %.3f | %.3f |\n", name.c_str(),
+                static_cast<long>(m.triangles.rows()), initial, r.symmetries.size(),
+                r.segmentation.num_segments, r.planes.size(),
                 r.timings.features_s, r.timings.select_s, r.timings.refine_s, r.timings.total_s);
     if (!verbose) continue;
     for (std::size_t k = 0; k < r.features.size(); ++k) {

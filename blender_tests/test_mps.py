@@ -77,6 +77,16 @@ def test_weights_and_switches_reach_the_core(cow):
     assert all(f["weight"] == 3.0 for f in facts["features"] if f["type"] == "global_pca")
 
 
+def test_segments_switch(cow):
+    from planar_sections import mps_operator
+
+    bpy.ops.planar_sections.generate_minimal_sections(segments=True, weight_segment_pca=1.5)
+    facts = mps_operator.last_run["mps"]
+    assert facts["num_segments"] >= 2, facts["segmentation_error"]
+    segment = [f for f in facts["features"] if f["type"] == "segment_pca"]
+    assert segment and all(f["weight"] == 1.5 for f in segment)
+
+
 def cli(*args):
     return helpers.run([helpers.CLI, *map(str, args)])
 

@@ -35,6 +35,7 @@ add_library(planar_sections_core STATIC
   src/features/normalization.cpp
   src/features/principal_axes.cpp
   src/features/reflective_symmetry.cpp
+  src/features/segmentation.cpp
   src/features/extract_features.cpp
   src/plane_space/plane_coordinates.cpp
   src/plane_space/plane_space.cpp

@@ -18,7 +18,7 @@ from .operators import _SectionOperator, _poll_source, _select_only, source_obje
 
 MPS_KEY = "ps_mps"
 FEATURE_TYPES = ("global_axis", "global_pca", "symmetry_plane", "perpendicular_support",
-                 "symmetric_support")
+                 "symmetric_support", "segment_pca")
 
 # What the last run did (read by the command line for its report).
 last_run = {}
@@ -61,6 +61,8 @@ def result_facts(result):
                   for s in result.symmetries]
     return dict(planes=planes, features=features, feature_counts=counts, symmetries=symmetries,
                 normalization={"center": result.center.tolist(), "scale": float(result.scale)},
+                num_segments=int(result.num_segments),
+                segmentation_error=result.segmentation_error,
                 timings=dict(result.timings))
 
 
@@ -91,6 +93,10 @@ class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.O
                                           "Weight of perpendicular supports (4.3.5)")
     weight_symmetric_support: _weight("Symmetric Support Weight",
                                       "Weight of symmetric supports (4.3.6)")
+    segments: BoolProperty(name="Segments", default=False,
+                           description="Segment the model (shape diameter function) and add each "
+                                       "segment's principal planes or axis (3.3, 4.3.1); slower")
+    weight_segment_pca: _weight("Segment Weight", "Weight of per-segment principal features")
     refine: BoolProperty(name="Refine", default=True,
                          description="Local search maximising each section's area (4.5.2)")
     thickness: FloatProperty(
@@ -111,6 +117,7 @@ class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.O
         col.prop(self, "global_axes")
         col.prop(self, "global_pca")
         col.prop(self, "symmetry_planes")
+        col.prop(self, "segments")
         col = layout.column()
         for name in FEATURE_TYPES:
             col.prop(self, f"weight_{name}")
@@ -129,6 +136,7 @@ class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.O
                 target_planes=self.count if self.mode == 'COUNT' else 0,
                 global_axes=self.global_axes, global_pca=self.global_pca,
                 symmetry_planes=self.symmetry_planes, refine=self.refine,
+                segments=self.segments,
                 weights={name: getattr(self, f"weight_{name}") for name in FEATURE_TYPES})
         except core.Error as exc:
             raise ValueError(f"Cannot choose sections for '{source.name}': {exc}") from None

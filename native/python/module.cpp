@@ -329,7 +329,8 @@ void bind_mps(py::module_& m) {
       .value("GLOBAL_PCA", FeatureType::GlobalPca)
       .value("SYMMETRY_PLANE", FeatureType::SymmetryPlane)
       .value("PERPENDICULAR_SUPPORT", FeatureType::PerpendicularSupport)
-      .value("SYMMETRIC_SUPPORT", FeatureType::SymmetricSupport);
+      .value("SYMMETRIC_SUPPORT", FeatureType::SymmetricSupport)
+      .value("SEGMENT_PCA", FeatureType::SegmentPca);
   py::enum_<FeatureForm>(m, "FeatureForm")
       .value("POINT", FeatureForm::Point)
       .value("CAPSULE", FeatureForm::Capsule)
@@ -377,6 +378,13 @@ void bind_mps(py::module_& m) {
       .def_property_readonly("center", [](const MpsResult& r) { return vec_array(r.normalization.center); })
       .def_property_readonly("scale", [](const MpsResult& r) { return r.normalization.scale; })
       .def_property_readonly("eigenvalues", [](const MpsResult& r) { return vec_array(r.axes.eigenvalues); })
+      .def_property_readonly("num_segments", [](const MpsResult& r) { return r.segmentation.num_segments; })
+      .def_property_readonly("face_segment", [](const MpsResult& r) {
+        py::array_t<int> a(static_cast<py::ssize_t>(r.segmentation.face_segment.size()));
+        std::copy(r.segmentation.face_segment.begin(), r.segmentation.face_segment.end(), a.mutable_data());
+        return a;
+      }, "Segment of each input triangle (-1: none); empty without segments=True.")
+      .def_readonly("segmentation_error", &MpsResult::segmentation_error)
       .def_property_readonly("timings", [](const MpsResult& r) {
         py::dict d;
         d["features"] = r.timings.features_s;
@@ -394,7 +402,7 @@ void bind_mps(py::module_& m) {
         [](const Mesh& mesh, double threshold, int target_planes, bool global_axes,
            bool global_pca, bool symmetry_planes, bool perpendicular_supports,
            bool symmetric_supports, bool refine, py::dict weights, double influence_radius,
-           int max_planes) {
+           int max_planes, bool segments) {
           MpsOptions o;
           o.selection.threshold = threshold;
           o.selection.target_planes = target_planes;
@@ -404,6 +412,7 @@ void bind_mps(py::module_& m) {
           o.features.global_axes = global_axes;
           o.features.global_pca = global_pca;
           o.features.symmetry_planes = symmetry_planes;
+          o.features.segments = segments;
           o.refinement.enabled = refine;
           o.plane_space.influence_radius = influence_radius;
           for (const auto& [key, value] : weights) {
@@ -415,9 +424,10 @@ void bind_mps(py::module_& m) {
             else if (k == "symmetry_plane") fw.symmetry_plane = w;
             else if (k == "perpendicular_support") fw.perpendicular_support = w;
             else if (k == "symmetric_support") fw.symmetric_support = w;
+            else if (k == "segment_pca") fw.segment_pca = w;
             else throw py::value_error("unknown feature type '" + k + "' in weights (global_axis, "
                                        "global_pca, symmetry_plane, perpendicular_support, "
-                                       "symmetric_support)");
+                                       "symmetric_support, segment_pca)");
           }
           py::gil_scoped_release release;
           return generate_minimal_sections(mesh, o);
@@ -427,9 +437,10 @@ void bind_mps(py::module_& m) {
         py::arg("symmetry_planes") = true, py::arg("perpendicular_supports") = true,
         py::arg("symmetric_supports") = true, py::arg("refine") = true,
         py::arg("weights") = py::dict(), py::arg("influence_radius") = 0.1,
-        py::arg("max_planes") = 32,
+        py::arg("max_planes") = 32, py::arg("segments") = false,
         "Automatic minimal planar sections (thesis Chapter 4): features, plane-space cover, "
-        "refinement. target_planes > 0 overrides the threshold.");
+        "refinement. target_planes > 0 overrides the threshold; segments=True adds the SDF "
+        "segmentation's per-segment PCA features (slower).");
   m.def("plane_distance",
         [](py::object n1, double d1, py::object n2, double d2) {
           return plane_distance({vec3(n1, "n1").normalized(), d1}, {vec3(n2, "n2").normalized(), d2});

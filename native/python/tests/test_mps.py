@@ -111,3 +111,20 @@ def test_camel(core, camel_path):
     assert r.timings["total"] < 10.0
     for p in r.planes:
         assert p.area > 0.0
+
+
+def test_segments_add_per_segment_features(core):
+    v, t = icosphere(2, 0.5, (-0.8, 0.0, 0.0))
+    rod_v, rod_t = box(0.6, 0.05, 0.05)
+    vertices = np.ascontiguousarray(np.vstack([v, rod_v + [0.5, 0.0, 0.0]]))
+    triangles = np.ascontiguousarray(np.vstack([t, rod_t + len(v)]), dtype=np.int32)
+    mesh = core.Mesh(vertices, triangles)
+    off = core.generate_minimal_sections(mesh)
+    assert off.num_segments == 0 and len(off.face_segment) == 0
+    on = core.generate_minimal_sections(mesh, segments=True, weights={"segment_pca": 2.0})
+    assert on.segmentation_error == ""
+    assert on.num_segments >= 2
+    assert on.face_segment.shape == (len(triangles),)
+    assert set(np.unique(on.face_segment[len(t):])).isdisjoint(np.unique(on.face_segment[:len(t)]))
+    seg = [f for f in on.features if f.type == core.FeatureType.SEGMENT_PCA]
+    assert seg and all(f.weight == 2.0 and f.type_name == "segment_pca" for f in seg)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "planar_sections/features/extract_features.hpp"
 
+#include "planar_sections/errors.hpp"
+
 namespace planar_sections {
 
 double FeatureWeights::of(FeatureType type) const {
@@ -10,6 +12,7 @@ double FeatureWeights::of(FeatureType type) const {
     case FeatureType::SymmetryPlane: return symmetry_plane;
     case FeatureType::PerpendicularSupport: return perpendicular_support;
     case FeatureType::SymmetricSupport: return symmetric_support;
+    case FeatureType::SegmentPca: return segment_pca;
   }
   return 1.0;
 }
@@ -37,6 +40,18 @@ FeatureSet extract_features(const Mesh& mesh, const FeatureOptions& options) {
       f.score = s.score;
       f.source = static_cast<int>(i);
       set.features.push_back(std::move(f));
+    }
+  }
+  if (options.segments) {
+    try {
+      set.segmentation = segment_mesh(mesh, options.segmentation);
+      for (Feature& f : segment_features(mesh, set.segmentation, options.pca,
+                                         options.segmentation.min_area_fraction,
+                                         options.weights.segment_pca)) {
+        set.features.push_back(std::move(f));
+      }
+    } catch (const Error& e) {
+      set.segmentation_error = e.what();
     }
   }
   return set;

@@ -14,6 +14,7 @@ const char* feature_type_name(FeatureType type) {
     case FeatureType::SymmetryPlane: return "symmetry_plane";
     case FeatureType::PerpendicularSupport: return "perpendicular_support";
     case FeatureType::SymmetricSupport: return "symmetric_support";
+    case FeatureType::SegmentPca: return "segment_pca";
   }
   return "unknown";
 }

@@ -24,6 +24,8 @@ MpsResult generate_minimal_sections(const Mesh& mesh, const MpsOptions& options)
   result.timings.features_s = seconds_since(t0);
   result.axes = set.axes;
   result.symmetries = set.symmetries;
+  result.segmentation = std::move(set.segmentation);
+  result.segmentation_error = set.segmentation_error;
 
   SelectionOptions sel = options.selection;
   sel.perpendicular_support_weight = options.features.weights.perpendicular_support;

@@ -9,6 +9,7 @@
 #include "planar_sections/errors.hpp"
 #include "planar_sections/features/extract_features.hpp"
 #include "planar_sections/features/normalization.hpp"
+#include "planar_sections/features/segmentation.hpp"
 
 namespace planar_sections {
 namespace {
@@ -217,6 +218,58 @@ TEST(ExtractFeatures, SwitchesAndWeights) {
   const FeatureSet pca = extract_features(m, o);
   ASSERT_EQ(pca.features.size(), 3u);
   for (const Feature& f : pca.features) EXPECT_EQ(f.type, FeatureType::GlobalPca);
+}
+
+}  // namespace
+}  // namespace planar_sections
+
+namespace planar_sections {
+namespace {
+
+using namespace test;
+
+TEST(Segmentation, BlockAndRodAreTwoSegmentsAndTheRodGivesItsAxis) {
+  // A block and a long thin rod beside it (two components): different shape diameters.
+  const Mesh block = transformed(icosphere(0.5, 3), Eigen::Matrix3d::Identity(), {-0.8, 0, 0});
+  const Mesh rod = transformed(cylinder(0.06, 0.6, 32), Eigen::Matrix3d::Identity(), {0.5, 0, 0});
+  const Mesh m = normalize_to_unit_cube(join(block, rod)).mesh;
+  const Segmentation s = segment_mesh(m);
+  ASSERT_GE(s.num_segments, 2);
+  // Each component lies in its own segments.
+  const Eigen::Index block_faces = block.triangles.rows();
+  for (Eigen::Index t = 0; t < m.triangles.rows(); ++t) {
+    ASSERT_GE(s.face_segment[t], 0);
+  }
+  const int rod_segment = s.face_segment[block_faces + 0];
+  for (Eigen::Index t = 0; t < block_faces; ++t) EXPECT_NE(s.face_segment[t], rod_segment);
+  const auto features = segment_features(m, s, {}, 0.03, 1.0);
+  bool axis = false;
+  for (const Feature& f : features) {
+    EXPECT_EQ(f.type, FeatureType::SegmentPca);
+    if (f.form == FeatureForm::Spindle && std::abs(f.axis_direction().z()) > 0.999) {
+      axis = true;
+      // Along the rod's axis (x = 0.5 before normalisation).
+      const Eigen::Vector3d mid = f.axis_midpoint();
+      EXPECT_NEAR(std::hypot(mid.x() - normalize_to_unit_cube(join(block, rod)).to_normalized({0.5, 0, 0}).x(), mid.y()), 0.0, 0.01);
+    }
+  }
+  EXPECT_TRUE(axis);
+}
+
+TEST(Segmentation, OptionsAndFeatureSwitch) {
+  const Mesh m = normalize_to_unit_cube(box({1.0, 0.9, 0.8})).mesh;
+  SegmentationOptions bad;
+  bad.rays = 0;
+  EXPECT_THROW(segment_mesh(m, bad), Error);
+  FeatureOptions o;
+  EXPECT_EQ(extract_features(m, o).segmentation.num_segments, 0);  // off by default
+  o.segments = true;
+  const FeatureSet set = extract_features(m, o);
+  EXPECT_TRUE(set.segmentation_error.empty()) << set.segmentation_error;
+  EXPECT_GE(set.segmentation.num_segments, 1);
+  int segment_features = 0;
+  for (const Feature& f : set.features) segment_features += f.type == FeatureType::SegmentPca;
+  EXPECT_GE(segment_features, 1);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "planar_sections/features/feature.hpp"
 #include "planar_sections/features/principal_axes.hpp"
 #include "planar_sections/features/reflective_symmetry.hpp"
+#include "planar_sections/features/segmentation.hpp"
 
 namespace planar_sections {
 
@@ -18,6 +19,7 @@ struct FeatureWeights {
   double symmetry_plane = 1.0;
   double perpendicular_support = 1.0;
   double symmetric_support = 1.0;
+  double segment_pca = 1.0;
   double of(FeatureType type) const;
 };
 
@@ -25,15 +27,21 @@ struct FeatureOptions {
   bool global_axes = true;      // 4.3.2
   bool global_pca = true;       // 4.3.1
   bool symmetry_planes = true;  // 4.3.4
+  /// SDF segmentation and per-segment PCA (3.3, 4.3.1). Off by default: it is the expensive
+  /// stage (about 1 s per 10k faces on 2 cores) and sensitive to noise.
+  bool segments = false;
   FeatureWeights weights;
   PcaOptions pca;
   SymmetryOptions symmetry;
+  SegmentationOptions segmentation;
 };
 
 struct FeatureSet {
   std::vector<Feature> features;
   PrincipalAxes axes;
   std::vector<SymmetryPlane> symmetries;  // also present in `features` as point forms
+  Segmentation segmentation;              // empty unless options.segments
+  std::string segmentation_error;         // why segmenting failed (the run goes on without)
 };
 
 /// `mesh` must be normalised (normalize_to_unit_cube).

@@ -22,10 +22,12 @@ enum class FeatureType {
   SymmetryPlane,         // global reflective symmetry planes (4.3.4), points
   PerpendicularSupport,  // added during selection (4.3.5), points
   SymmetricSupport,      // added during selection (4.3.6), points
+  SegmentPca,            // per-segment principal planes or axis (3.3, 4.3.1)
 };
-inline constexpr int kFeatureTypeCount = 5;
+inline constexpr int kFeatureTypeCount = 6;
 
-/// "global_axis", "global_pca", "symmetry_plane", "perpendicular_support", "symmetric_support".
+/// "global_axis", "global_pca", "symmetry_plane", "perpendicular_support", "symmetric_support",
+/// "segment_pca".
 const char* feature_type_name(FeatureType type);
 /// "point", "capsule", "spindle".
 const char* feature_form_name(FeatureForm form);

@@ -44,6 +44,8 @@ struct MpsResult {
   std::vector<Feature> features;  // extracted features followed by supports added in selection
   std::vector<SymmetryPlane> symmetries;
   PrincipalAxes axes;
+  Segmentation segmentation;       // empty unless options.features.segments
+  std::string segmentation_error;  // why segmenting failed (the run went on without it)
   std::vector<MpsPlane> planes;   // in order of selection
   MpsTimings timings;
   /// The (θ, φ) weight map at initialisation: for each (φ_i, θ_i) the maximum weight over d,
