@@ -154,3 +154,33 @@ def test_panel_shows_the_operator_and_the_explanation(cow):
     panel.draw(SimpleNamespace(layout=layout), bpy.context)  # the first section is active
     assert layout.labels[0].startswith("Plane 1: bin weight")
     assert len(layout.labels) >= 2
+
+
+def _planes(facts):
+    return [(np.array(p["normalized"]["normal"]), p["normalized"]["d"]) for p in facts["planes"]]
+
+
+@pytest.mark.parametrize("model", ["cow", "camel"])
+def test_planes_persist_under_20_percent_decimation(scene, model):
+    """Figure 4.10: at least 80% of the planes have a counterpart within plane distance 0.1
+    (Eq. 4.1) after Blender's Decimate (collapse, ratio 0.8) — the slicer sees the evaluated
+    mesh, modifiers applied."""
+    from planar_sections import mps_operator, native_module
+
+    obj = helpers.load_mesh_object(model)
+    helpers.make_active(obj)
+    bpy.ops.planar_sections.generate_minimal_sections()
+    original = _planes(mps_operator.last_run["mps"])
+    faces = len(obj.data.polygons)
+    modifier = obj.modifiers.new("Decimate", 'DECIMATE')
+    modifier.ratio = 0.8
+    bpy.context.view_layer.update()
+    evaluated = obj.evaluated_get(bpy.context.evaluated_depsgraph_get())
+    assert len(evaluated.data.polygons) < 0.85 * faces
+    helpers.make_active(obj)
+    bpy.ops.planar_sections.generate_minimal_sections()
+    decimated = _planes(mps_operator.last_run["mps"])
+    core = native_module.core
+    kept = sum(1 for n, d in original
+               if min(core.plane_distance(n, d, m, e) for m, e in decimated) < 0.1)
+    assert kept >= 0.8 * len(original), (kept, len(original))
