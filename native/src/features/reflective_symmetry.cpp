@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <random>
 
 #include "planar_sections/errors.hpp"
@@ -61,6 +62,7 @@ class SurfaceDistance {
       const auto& [a, b, c] = corners_[t];
       samples_.push_back(a + u * (b - a) + v * (c - a));
     }
+    hints_.assign(samples_.size(), std::nullopt);
   }
 
   // Mean distance of the first `count` samples, mirrored in `plane`, to the surface.
@@ -71,7 +73,12 @@ class SurfaceDistance {
     for (std::size_t i = 0; i < count; ++i) {
       const Eigen::Vector3d& p = samples_[i];
       const Eigen::Vector3d q = p - 2.0 * (n.dot(p) - plane.d) * n;
-      sum += std::sqrt(tree_.squared_distance(K::Point_3(q.x(), q.y(), q.z())));
+      const K::Point_3 query(q.x(), q.y(), q.z());
+      // The last answer for this sample is a good hint: nearby planes mirror it nearby.
+      const K::Point_3 closest = hints_[i] ? tree_.closest_point(query, *hints_[i])
+                                           : tree_.closest_point(query);
+      hints_[i] = closest;
+      sum += std::sqrt(CGAL::squared_distance(query, closest));
     }
     return sum / static_cast<double>(count);
   }
@@ -83,6 +90,7 @@ class SurfaceDistance {
   std::vector<std::array<Eigen::Vector3d, 3>> corners_;
   Tree tree_;
   std::vector<Eigen::Vector3d> samples_;
+  mutable std::vector<std::optional<K::Point_3>> hints_;
 };
 
 SpacePlane tilted(const SpacePlane& base, double alpha, double beta, double offset) {
@@ -103,9 +111,11 @@ SpacePlane polish(const SurfaceDistance& surface, const SpacePlane& start, std::
   double step[3] = {max_angle / 2.0, max_angle / 2.0, max_offset / 2.0};
   const double bound[3] = {max_angle, max_angle, max_offset};
   double best = surface.mirrored_mean(start, count);
-  for (int it = 0; it < 5; ++it) {
+  int evaluations = 0;
+  const int max_evaluations = 60;  // bounds the cost per candidate
+  for (int it = 0; it < 5 && evaluations < max_evaluations; ++it) {
     bool improved = true;
-    while (improved) {
+    while (improved && evaluations < max_evaluations) {
       improved = false;
       for (int k = 0; k < 3; ++k) {
         for (double sign : {-1.0, 1.0}) {
@@ -113,6 +123,7 @@ SpacePlane polish(const SurfaceDistance& surface, const SpacePlane& start, std::
           y[k] += sign * step[k];
           if (std::abs(y[k]) > bound[k] + 1e-12) continue;
           const double val = surface.mirrored_mean(tilted(start, y[0], y[1], y[2]), count);
+          ++evaluations;
           if (val < best - 1e-12) {
             best = val, x[0] = y[0], x[1] = y[1], x[2] = y[2], improved = true;
           }
@@ -166,10 +177,10 @@ std::vector<SymmetryPlane> detect_reflective_symmetries(const Mesh& mesh,
     SpacePlane plane = c.plane;
     // A quick look with a few samples rejects most candidates (far queries are the slow ones).
     const std::size_t quick = std::min<std::size_t>(100, surface.num_samples());
-    if (surface.mirrored_mean(plane, quick) > 3.0 * options.tolerance) continue;
+    if (surface.mirrored_mean(plane, quick) > 2.0 * options.tolerance) continue;
     double mean = surface.mirrored_mean(plane, surface.num_samples());
     // Only candidates already near a symmetry are worth polishing.
-    if (options.refine && mean < 3.0 * options.tolerance) {
+    if (options.refine && mean < 2.0 * options.tolerance) {
       const SpacePlane polished = polish(surface, plane, polish_samples);
       const double polished_mean = surface.mirrored_mean(polished, surface.num_samples());
       if (polished_mean < mean) plane = polished, mean = polished_mean;

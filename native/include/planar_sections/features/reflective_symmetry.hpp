@@ -22,7 +22,7 @@ struct SymmetryOptions {
   /// Planes scoring below this are not symmetry planes. Default 0.5.
   double min_score = 0.5;
   /// Polish each candidate by a bounded pattern search (±4°, ±0.04) minimising the mean
-  /// mirrored distance. Default true.
+  /// mirrored distance (at most 60 evaluations of 300 samples). Default true.
   bool refine = true;
 };
 
