@@ -39,6 +39,19 @@ def test_cli_sheets_of_the_xyz_sections_of_a_cgal_model(tmp_out):
     assert "sheets" in r.stdout and "parts on" in r.stdout
 
 
+def test_cli_sheets_paper_mode_shelf_nesting_and_assembly_steps(tmp_out):
+    out = tmp_out / "sheets_paper"
+    r = cli("sheets", ELEPHANT, "--out", out, "--style", "xyz", "--count", "2", "--mm-per-unit", "300",
+            "--preset", "PAPER", "--paper-mode", "--nesting", "shelf")
+    assert r.returncode == 0, r.stderr
+    m = check_sheets(out)
+    assert m["settings"]["paper_mode"] and m["settings"]["nesting"] == "shelf"
+    # XYZ sections meet pairwise: locked triangles, resolved by bridges in paper mode (3.1.7).
+    assert any("paper mode" in w for w in m["warnings"])
+    assert [s["step"] for s in m["assembly_steps"]] == list(range(1, 7))
+    ET.parse(os.path.join(out, "assembly.svg"))
+
+
 def test_cli_sheets_of_a_blend_and_impossible_settings(tmp_out):
     sliced = tmp_out / "sliced"
     r = cli("slice", ELEPHANT, "--style", "xyz", "--count", "2", "--thickness", "0.02", "--out", sliced)

@@ -35,6 +35,10 @@ def add_parser(commands, positive_float, positive_int, non_negative_float):
                    help="mm per model unit (default: from the .blend's unit scale, else 1000)")
     p.add_argument("--format", default="svg,dxf", help="svg, dxf or svg,dxf (default)")
     p.add_argument("--no-labels", action="store_true", help="no engraved labels")
+    p.add_argument("--nesting", choices=cut_sheets.NESTING_METHODS, default="libnest2d",
+                   help="libnest2d (default) or shelf (bounding boxes)")
+    p.add_argument("--paper-mode", action="store_true",
+                   help="foldable material (3.1.7): locked cycles get bridges and holes")
     p.add_argument("--style", choices=STYLES, default="xyz", help="mesh files: sections to cut (default xyz)")
     p.add_argument("--count", type=positive_int, default=2, help="mesh files: sections per axis (default 2)")
     p.add_argument("--verbose", action="store_true", default=argparse.SUPPRESS, help=argparse.SUPPRESS)
@@ -49,6 +53,8 @@ def settings_from_args(args, mm_per_unit):
             over[name] = v
     over["mm_per_unit"] = args.mm_per_unit or mm_per_unit
     over["labels"] = not args.no_labels
+    over["nesting"] = getattr(args, "nesting", "libnest2d")
+    over["paper_mode"] = bool(getattr(args, "paper_mode", False))
     if args.preset:
         return cut_sheets.SheetSettings.from_preset(args.preset, **over)
     return cut_sheets.SheetSettings(**over)

@@ -64,6 +64,8 @@ class SheetSettings:
     label_height: float = 4.0    # cap height of engraved labels
     rotation_step: float = 15.0  # degrees tried when turning parts for nesting (0: no turning)
     nesting: str = "libnest2d"   # "libnest2d" (hull no-fit-polygon nesting) or "shelf" (boxes)
+    paper_mode: bool = False     # foldable material (3.1.7): locked cycles get bridges and holes
+    bridge_fraction: float = 0.2  # paper mode: bridge length / shared segment length
 
     @classmethod
     def from_preset(cls, name, **overrides):
@@ -92,6 +94,8 @@ class SheetSettings:
         if 2 * self.margin >= min(self.sheet_width, self.sheet_height):
             raise CutSheetError(f"a margin of {self.margin} mm leaves no room on a "
                                 f"{self.sheet_width} x {self.sheet_height} mm sheet")
+        if not 0.0 < self.bridge_fraction < 1.0:
+            raise CutSheetError(f"bridge fraction must be between 0 and 1, got {self.bridge_fraction!r}")
         if self.nesting not in NESTING_METHODS:
             raise CutSheetError(f"nesting must be one of {', '.join(NESTING_METHODS)}, "
                                 f"got {self.nesting!r}")
@@ -217,14 +221,22 @@ def build_parts(core, records, settings):
     result = core.cut_slits(sections, [settings.thickness / mm] * len(sections), opts)
     names = [r["name"] for r in records]
     warnings = [_name_sections(w, names) for w in result.warnings]
+    paper = paper_joints(core, sections, result, settings) if settings.paper_mode else {}
+    for k, folding in sorted(paper.items()):
+        j = result.joints[k]
+        rigid = j.b if folding == j.a else j.a
+        warnings.append(f"joint {k + 1}: {names[folding]} is cut along the line but for a bridge "
+                        f"that folds through a hole in {names[rigid]} (paper mode, 3.1.7)")
     parts = []
     for i, (rec, slotted) in enumerate(zip(records, result.parts)):
+        if paper:
+            slotted = _paper_part(core, sections, result, paper, i, settings)
         rings = [np.asarray(c.points, dtype=np.float64) * mm for c in slotted.contours]
         cut = core.offset_region([np.ascontiguousarray(r) for r in rings], settings.kerf / 2.0)
         cut = [np.asarray(r, dtype=np.float64) for r in cut]
         slits = []
         for s in result.slits:
-            if s.section == i:
+            if s.section == i and s.joint not in paper:
                 slits.append(SlitMark(joint=s.joint + 1, partner=s.partner,
                                       mouth=np.asarray(s.mouth) * mm, end=np.asarray(s.end) * mm,
                                       width=s.width * mm))
@@ -233,6 +245,67 @@ def build_parts(core, records, settings):
                           label_point=_label_point(rings)))
     joints = [(k + 1, j.a, j.b, bool(j.loose)) for k, j in enumerate(result.joints)]
     return parts, joints, warnings
+
+
+def paper_joints(core, sections, result, settings):
+    """Paper mode (thesis 3.1.7): {joint index: the part that folds} for every joint of the
+    sections whose removal the assembly checks suggest (they break every locked cycle). Such a
+    part is not slid in: it is cut along each of its shared segments except for a bridge in the
+    middle, folded into strips that pass through a hole cut in the partner for the bridge, and
+    unfolded on the other side, as the thesis's induction constructs (Figure 3.5)."""
+    report = core.check_assembly(sections)
+    folding = set(report.suggested_removals)
+    out = {}
+    for k, j in enumerate(result.joints):
+        if j.a in folding or j.b in folding:
+            out[k] = j.a if j.a in folding else j.b
+    return out
+
+
+def _frame_point(section, p):
+    m = np.asarray(section.plane.matrix(), dtype=np.float64)
+    d = np.asarray(p, dtype=np.float64) - m[:3, 3]
+    return np.array([d @ m[:3, 0], d @ m[:3, 1]])
+
+
+def _strip(a, b, width):
+    """Rectangle (4,2) along a->b, ``width`` wide, CCW."""
+    u = (b - a) / max(np.linalg.norm(b - a), 1e-300)
+    n = np.array([-u[1], u[0]]) * width / 2
+    return np.ascontiguousarray([a - n, b - n, b + n, a + n])
+
+
+def _paper_part(core, sections, result, paper, i, settings):
+    """Part i's slotted Section in paper mode: its rigid slits, plus for every paper joint either
+    the two cuts beside the bridge (the folding part) or the bridge's hole (the partner)."""
+    mm = settings.mm_per_unit
+    t = settings.thickness / mm
+    c = settings.clearance / mm
+    cutters = [np.array(s.rectangle) for s in result.slits
+               if s.section == i and s.joint not in paper]
+    for k, folding in paper.items():
+        j = result.joints[k]
+        if i not in (j.a, j.b):
+            continue
+        p0, p1 = _frame_point(sections[i], j.p0), _frame_point(sections[i], j.p1)
+        length = float(np.linalg.norm(p1 - p0))
+        if length <= 0:
+            continue
+        u = (p1 - p0) / length
+        mid, half = (p0 + p1) / 2, settings.bridge_fraction * length / 2
+        reach = t + c  # run the cuts past the segment's ends, off the outline
+        if i == folding:
+            cutters.append(_strip(p0 - u * reach, mid - u * half, t + c))
+            cutters.append(_strip(mid + u * half, p1 + u * reach, t + c))
+        else:
+            cutters.append(_strip(mid - u * (half + c / 2), mid + u * (half + c / 2), t + c))
+    rings = [np.ascontiguousarray(np.asarray(ct.points, dtype=np.float64))
+             for ct in sections[i].contours]
+    if cutters:
+        rings = [np.ascontiguousarray(r) for r in core.region_difference(rings, cutters)]
+    options = core.SectionOptions()
+    options.build_solid = False
+    return core.build_section(sections[i].plane, rings, options)
 
 
 def _name_sections(message, names):

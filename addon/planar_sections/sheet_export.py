@@ -14,7 +14,7 @@ import tempfile
 
 import numpy as np
 
-from . import cut_sheets, dxf_sheets, svg_sheets
+from . import assembly_order, cut_sheets, dxf_sheets, svg_sheets
 
 FORMATS = ("svg", "dxf")
 
@@ -55,6 +55,11 @@ def render(core, records, settings, formats=FORMATS):
                    for j, a, b, loose in lay.joints],
         "warnings": list(lay.warnings),
     }
+    # Assembly order (numbered steps, pictures in assembly.svg): not a sheet, so not in "files".
+    order = assembly_order.steps(lay)
+    manifest["assembly_steps"] = order
+    manifest["assembly_file"] = "assembly.svg"
+    files["assembly.svg"] = assembly_order.steps_svg(lay, records, order)
     files["sheets.json"] = json.dumps(manifest, indent=2, sort_keys=True) + "\n"
     return lay, files
 

@@ -54,6 +54,10 @@ class PLANAR_SECTIONS_OT_export_cut_sheets(bpy.types.Operator):
     svg: BoolProperty(name="SVG", default=True)
     dxf: BoolProperty(name="DXF", default=True)
     labels: BoolProperty(name="Labels", default=True)
+    paper_mode: BoolProperty(
+        name="Paper Mode", default=False,
+        description="Foldable material (thesis 3.1.7): sections breaking locked cycles are cut "
+                    "along their lines but for bridges that fold through holes in the partners")
 
     @classmethod
     def poll(cls, context):
@@ -85,7 +89,8 @@ class PLANAR_SECTIONS_OT_export_cut_sheets(bpy.types.Operator):
         settings = cut_sheets.SheetSettings(
             sheet_width=self.sheet_width, sheet_height=self.sheet_height, thickness=self.thickness,
             kerf=self.kerf, clearance=self.clearance, spacing=self.spacing, margin=self.margin,
-            mm_per_unit=1000.0 * context.scene.unit_settings.scale_length, labels=self.labels)
+            mm_per_unit=1000.0 * context.scene.unit_settings.scale_length, labels=self.labels,
+            paper_mode=self.paper_mode)
         out = bpy.path.abspath(self.directory) or os.getcwd()
         core = native_module.core
         try:

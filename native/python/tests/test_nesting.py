@@ -1,9 +1,13 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Nesting binding (libnest2d) and its use by the cut sheets (issue 4; thesis 5.5, 7.3)."""
+import pathlib
+import sys
 import math
 
 import numpy as np
 import pytest
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[3] / "addon"))
 
 
 def rect(w, h):
