@@ -284,3 +284,27 @@ def test_cli_bad_arguments(tmp_out, scene, args, words):
     assert len(lines) == 1 and lines[0].startswith("planar-sections: error: ")
     for word in words:
         assert word in lines[0], lines[0]
+
+
+def test_weight_dragged_off_its_section_stays_on_its_edge(scene):
+    build_cantilever(scene)
+    weight = add_weight((0.2, 0.0, 0.15), 0.5)
+    at_tip = simulate().max_ratio
+    weight.location.x += 0.3  # beyond the arm's tip (the arm's frame: x along the arm)
+    weight.location.z += 0.05  # and off its plane
+    bpy.context.view_layer.update()
+    result = simulate()
+    assert result.loads[0]["point"] == pytest.approx([0.2, 0.0, 0.15], abs=1e-6)
+    assert result.max_ratio == pytest.approx(at_tip, rel=1e-9)
+
+
+def test_separate_parts_are_reported_in_the_panel(scene):
+    build_cantilever(scene)
+    lone = build_cantilever(scene)  # the same again: names get .001 suffixes
+    for obj in lone.values():
+        obj.matrix_world.translation.y += 1.0
+        section_objects.reslice(obj)
+    bpy.context.view_layer.update()
+    result = simulate()
+    assert result.stable and len(result.parts) == 2
+    assert any(label.startswith("Disconnected: 2 separate parts") for label in draw_panel().labels)

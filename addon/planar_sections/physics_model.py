@@ -56,6 +56,7 @@ class PhysicsResult:
     names: list
     floating: list = field(default_factory=list)       # names
     tipping: list = field(default_factory=list)        # names
+    parts: list = field(default_factory=list)          # names per connected part, largest first
     masses: list = field(default_factory=list)         # kg per plate
     max_ratios: list = field(default_factory=list)     # per plate (0 when not stable)
     max_ratio: float = 0.0
@@ -82,6 +83,7 @@ class PhysicsResult:
         return {
             "stable": self.stable, "problem": self.problem, "holds": self.holds,
             "floating": list(self.floating), "tipping": list(self.tipping),
+            "num_parts": len(self.parts), "parts": [list(p) for p in self.parts],
             "material": dict(self.material), "safety_factor": self.safety_factor,
             "unit_scale": self.unit_scale, "max_ratio": self.max_ratio,
             "sections": [{"name": n, "mass_kg": m, "max_ratio": r}
@@ -122,6 +124,24 @@ def material(core, preset, limit_stress=None, density=None, thickness=None):
                              thickness if thickness is not None else base.thickness)
     except core.Error as exc:
         raise PhysicsError(f"bad material: {exc}") from None
+
+
+def connected_parts(num_plates, joints):
+    """Plate indices grouped by joints (union-find), largest group first, then by first index."""
+    parent = list(range(num_plates))
+
+    def root(i):
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    for a, b in joints:
+        parent[root(a)] = root(b)
+    groups = {}
+    for i in range(num_plates):
+        groups.setdefault(root(i), []).append(i)
+    return sorted(groups.values(), key=lambda g: (-len(g), g[0]))
 
 
 def _vec(v, scale=1.0):
@@ -216,6 +236,8 @@ def simulate(core, plates, loads, mat, *, unit_scale=1.0, gravity=(0.0, 0.0, -9.
         masses=[float(p.mass) for p in eq.plates], max_ratios=[0.0] * len(names),
         loads=load_records, iterations=int(eq.iterations), converged=bool(eq.converged),
         residual=float(eq.residual))
+    result.parts = [[names[i] for i in part] for part in
+                    connected_parts(len(names), [(j.a, j.b) for j in assembly.joints])]
     result.segments = np.zeros((0, 6))
     result.ratios = np.zeros(0)
     result.segment_plates = np.zeros(0, dtype=np.int32)

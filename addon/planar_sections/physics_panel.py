@@ -65,6 +65,10 @@ def draw_result(layout, scene):
     if result is None:
         return
     box = layout.box()
+    if len(result.parts) > 1:
+        sizes = ", ".join(str(len(part)) for part in result.parts[:MAX_LISTED])
+        box.label(text=f"Disconnected: {len(result.parts)} separate parts ({sizes} sections)",
+                  icon='ERROR')
     if not result.stable:
         box.alert = True
         box.label(text="Unstable: not simulated", icon='ERROR')

@@ -60,11 +60,8 @@ def scene_loads(scene, objects):
             target, point, _ = physics_weights.snap_to_sections(objects, point)
             if target is None:
                 continue
-        else:
-            frame = target.matrix_world.normalized()
-            local = frame.inverted() @ point
-            local.z = 0.0
-            point = frame @ local
+        else:  # onto its section's filled outline (a weight dragged off it stays on its edge)
+            _, point, _ = physics_weights.snap_to_sections([target], point)
         loads.append(physics_model.LoadInput(index[target.name_full], tuple(point),
                                              float(weight.planar_weight.mass), weight.name))
     return loads
@@ -116,6 +113,13 @@ def summary(result):
     """One line for the artist."""
     if not result.stable:
         return f"Unstable: {result.problem}"
+    if len(result.parts) > 1:
+        prefix = f"{len(result.parts)} separate parts; "
+        return prefix + _stress_summary(result)
+    return _stress_summary(result)
+
+
+def _stress_summary(result):
     if result.max_ratio >= 1.0:
         return (f"Breaks: {len(result.failing)} cross-sections over the limit "
                 f"(max {result.max_ratio:.2f}× in '{result.failing[0]['section']}')")

@@ -77,3 +77,18 @@ def test_colour_ramp():
     assert pm.stress_color(1.0) == pytest.approx((1.0, 0.0, 0.0))    # limit: red
     assert pm.stress_color(5.0) == pytest.approx((1.0, 0.0, 0.0))
     assert pm.stress_colors([0.2, 1.0]).shape == (2, 4)
+
+
+def test_separate_parts_are_reported(core):
+    mat = pm.material(core, "acrylic")
+    one = cantilever()
+    other = []
+    for p in cantilever():  # a second cantilever 1 m away along y, standing on its own
+        p.name += " 2"
+        p.origin = (p.origin[0], p.origin[1] + 1.0, p.origin[2])
+        other.append(p)
+    r = pm.simulate(core, one + other, [], mat)
+    assert r.stable and len(r.parts) == 2 and sorted(map(len, r.parts)) == [3, 3]
+    assert r.to_json()["num_parts"] == 2
+    assert pm.connected_parts(4, [(0, 1), (2, 3), (1, 0)]) == [[0, 1], [2, 3]]
+    assert len(pm.simulate(core, one, [], mat).parts) == 1
