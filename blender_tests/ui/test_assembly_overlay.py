@@ -1,0 +1,162 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""UI test in a real Blender window: the assembly overlay (assembly_overlay.py, thesis 3.1.6,
+5.5.1) is drawn by the gpu module. Two crossing walls and a plate far from them; Check Assembly
+flags the plate unconnected; the 3D view, looking down on the plate, must show its outline in
+red with "Show Problems" on and none with it off, and the draw handler must raise nothing.
+
+Run by run_ui_tests.sh (Xvfb):
+
+    blender --factory-startup --enable-event-simulate -p 0 0 1280 1000 \
+        --python blender_tests/ui/test_assembly_overlay.py -- --out OUTDIR
+
+Writes OUTDIR/ui_test_result.json and overlay_on.png / overlay_off.png.
+"""
+
+import argparse
+import json
+import os
+import sys
+import time
+import traceback
+
+import bpy
+import numpy as np
+from mathutils import Quaternion, Vector
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
+WATCHDOG_S = 200.0
+
+argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+parser = argparse.ArgumentParser(prog="test_assembly_overlay.py")
+parser.add_argument("--out", default=os.path.join(REPO, "test-output"))
+ARGS = parser.parse_args(argv)
+os.makedirs(ARGS.out, exist_ok=True)
+RESULT_PATH = os.path.join(ARGS.out, "ui_test_result.json")
+if os.path.exists(RESULT_PATH):
+    os.remove(RESULT_PATH)
+checks = []
+_start = time.monotonic()
+
+
+def log(message):
+    print(f"[ui-test {time.monotonic() - _start:6.2f}s] {message}", flush=True)
+
+
+def check(name, passed, detail=""):
+    checks.append((name, bool(passed), str(detail)))
+    log(f"{'PASS' if passed else 'FAIL'} {name}: {detail}")
+
+
+def finish(error=None):
+    passed = error is None and bool(checks) and all(ok for _n, ok, _d in checks)
+    with open(RESULT_PATH, "w") as f:
+        json.dump({"passed": passed, "error": error,
+                   "checks": [{"name": n, "passed": ok, "detail": d} for n, ok, d in checks],
+                   "blender": bpy.app.version_string}, f, indent=2)
+    log(f"result: {'PASSED' if passed else 'FAILED'}" + (f" ({error})" if error else ""))
+    sys.stdout.flush()
+    os._exit(0 if passed else 1)
+
+
+def view():
+    window = bpy.context.window_manager.windows[0]
+    area = max((a for a in window.screen.areas if a.type == 'VIEW_3D'), key=lambda a: a.width * a.height)
+    region = next(r for r in area.regions if r.type == 'WINDOW')
+    return window, area, region
+
+
+def red_pixels(name):
+    window, area, region = view()
+    path = os.path.join(ARGS.out, name)
+    with bpy.context.temp_override(window=window, screen=window.screen, area=area, region=region):
+        bpy.ops.screen.screenshot(filepath=path)
+    image = bpy.data.images.load(path)
+    px = np.empty(image.size[0] * image.size[1] * 4, dtype=np.float32)
+    image.pixels.foreach_get(px)
+    px = px.reshape(-1, 4)
+    bpy.data.images.remove(image)
+    return int(np.count_nonzero((px[:, 0] > 0.8) & (px[:, 1] < 0.25) & (px[:, 2] < 0.25)))
+
+
+def steps():
+    sys.path.insert(0, os.path.join(REPO, "addon"))
+    import planar_sections
+    planar_sections.register()
+    from planar_sections import assembly_overlay, native_module, section_objects
+
+    core = native_module.core
+    for obj in list(bpy.data.objects):  # the factory cube, light and camera
+        bpy.data.objects.remove(obj)
+    scene = bpy.context.scene
+    options = core.SectionOptions()
+    options.thickness = 0.003
+    rect = lambda x0, y0, x1, y1: np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]], float)
+    for name, o, n, x, ring in (
+            ("Wall X", (0, 0, 0), (1, 0, 0), (0, 1, 0), rect(-0.1, 0, 0.1, 0.2)),
+            ("Wall Y", (0, 0, 0), (0, 1, 0), (-1, 0, 0), rect(-0.1, 0, 0.1, 0.2)),
+            ("Far Plate", (2, 0, 0.05), (0, 0, 1), (1, 0, 0), rect(-0.08, -0.08, 0.08, 0.08))):
+        section = core.build_section(core.Plane(np.array(o, float), np.array(n, float), np.array(x, float)),
+                                     [ring], options)
+        section_objects.create(scene, None, section, 0.003, collection=scene.collection, name=name)
+    bpy.context.view_layer.update()
+    window, area, region = view()
+    with bpy.context.temp_override(window=window, screen=window.screen, area=area, region=region):
+        bpy.ops.planar_sections.check_assembly('EXEC_DEFAULT', True)
+    kinds = [(p.kind, [r.object.name for r in p.objects]) for p in scene.planar_assembly.problems]
+    check("checked: the far plate is unconnected", ('UNCONNECTED', ["Far Plate"]) in kinds, kinds)
+    space = area.spaces.active
+    space.overlay.show_floor = False
+    space.shading.type = 'SOLID'
+    r3d = space.region_3d
+    r3d.view_perspective = 'ORTHO'
+    r3d.view_rotation = Quaternion()  # looking down -Z on the plate
+    r3d.view_location = Vector((2.0, 0.0, 0.05))
+    r3d.view_distance = 0.5
+    errors = []
+    original = assembly_overlay._draw
+
+    def guarded():
+        try:
+            original()
+        except Exception as exc:  # noqa: BLE001 - recorded and checked
+            errors.append(repr(exc))
+            raise
+    bpy.types.SpaceView3D.draw_handler_remove(assembly_overlay._handle, 'WINDOW')
+    assembly_overlay._handle = bpy.types.SpaceView3D.draw_handler_add(guarded, (), 'WINDOW', 'POST_VIEW')
+    area.tag_redraw()
+    for _ in range(4):
+        yield 0.2
+    on = red_pixels("overlay_on.png")
+    scene.planar_assembly.show_overlay = False
+    area.tag_redraw()
+    for _ in range(4):
+        yield 0.2
+    off = red_pixels("overlay_off.png")
+    check("overlay drawn: red outline with Show Problems on", on > 50, f"{on} red pixels")
+    check("no overlay with Show Problems off", off < on / 10, f"{off} red pixels")
+    check("draw handler raised nothing", not errors, "; ".join(errors))
+
+
+def run():
+    gen = steps()
+
+    def tick():
+        if time.monotonic() - _start > WATCHDOG_S:
+            finish("watchdog")
+        try:
+            delay = next(gen)
+        except StopIteration:
+            finish()
+            return None
+        except Exception:
+            traceback.print_exc()
+            finish(traceback.format_exc().strip().splitlines()[-1])
+            return None
+        return max(0.01, float(delay))
+
+    bpy.app.timers.register(tick, first_interval=0.5)
+
+
+bpy.context.preferences.view.show_splash = False
+run()
