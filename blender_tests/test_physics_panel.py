@@ -213,8 +213,8 @@ def test_panel_draws_settings_ratios_and_failing_places(scene):
     assert "mass" in layout.props  # the active weight's mass
     assert any(label.startswith("Breaks") for label in layout.labels)
     assert "Arm" in layout.labels and "Breaks at:" in layout.labels
-    for name in ("simulate", "add_weight"):
-        assert {'REGISTER', 'UNDO'} <= getattr(bpy.types, f"PLANAR_SECTIONS_OT_{name}").bl_options
+    assert {'REGISTER', 'UNDO'} <= bpy.types.PLANAR_SECTIONS_OT_add_weight.bl_options
+    assert 'UNDO' not in bpy.types.PLANAR_SECTIONS_OT_simulate.bl_options  # changes no data
 
 
 def test_add_weight_is_undoable(scene):
@@ -222,8 +222,10 @@ def test_add_weight_is_undoable(scene):
     bpy.ops.ed.undo_push(message="built")
     add_weight((0.1, 0.0, 0.15), 1.0)
     assert len([o for o in scene.objects if o.type == 'EMPTY']) == 1
+    simulate()
     bpy.ops.ed.undo()
     assert not [o for o in bpy.context.scene.objects if o.type == 'EMPTY']
+    assert bpy.context.scene.name_full not in physics_run.results  # stale: dropped
 
 
 # --- bin/planar-sections physics ------------------------------------------------------------

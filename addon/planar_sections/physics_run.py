@@ -172,12 +172,26 @@ def on_data_replaced(*_args):
     _cache.clear()
 
 
+@persistent
+def on_undo_redo(scene, *_args):
+    """After undo/redo the scene may differ from the last result: run again when Live is on,
+    otherwise drop the stale result."""
+    scene = scene if isinstance(scene, bpy.types.Scene) else bpy.context.scene
+    if scene is None:
+        return
+    if getattr(scene, "planar_physics", None) is not None and scene.planar_physics.live:
+        rerun_if_live(scene)
+    else:
+        results.pop(scene.name_full, None)
+        errors.pop(scene.name_full, None)
+
+
 class PLANAR_SECTIONS_OT_simulate(bpy.types.Operator):
     """Simulate the sections under gravity and their weights: will it stand, will it hold?"""
 
     bl_idname = "planar_sections.simulate"
     bl_label = "Simulate"
-    bl_options = {'REGISTER', 'UNDO'}
+    bl_options = {'REGISTER'}  # changes no Blender data: an undo step would undo nothing
 
     @classmethod
     def poll(cls, context):
@@ -222,6 +236,8 @@ classes = (PLANAR_SECTIONS_OT_simulate, PLANAR_SECTIONS_OT_clear_physics)
 _HANDLERS = (
     (bpy.app.handlers.depsgraph_update_post, on_depsgraph_update),
     (bpy.app.handlers.load_post, on_data_replaced),
+    (bpy.app.handlers.undo_post, on_undo_redo),
+    (bpy.app.handlers.redo_post, on_undo_redo),
 )
 
 
