@@ -233,6 +233,28 @@ def stress_curve(scene, result, radius):
     return obj
 
 
+def failing_markers(scene, result, size, limit=50):
+    """Small red emissive spheres where the model breaks (the worst ``limit`` places), so that
+    short failing cross-sections stay visible in a small picture."""
+    import bmesh
+    import bpy
+    from mathutils import Matrix
+
+    if not result.failing:
+        return None
+    bm = bmesh.new()
+    for place in result.failing[:limit]:
+        matrix = Matrix.Translation(place["at"])
+        bmesh.ops.create_uvsphere(bm, u_segments=12, v_segments=6, radius=size, matrix=matrix)
+    mesh = bpy.data.meshes.new("Failing")
+    bm.to_mesh(mesh)
+    bm.free()
+    mesh.materials.append(_emission("Failing", (1.0, 0.0, 0.0), strength=4.0))
+    obj = bpy.data.objects.new("Failing", mesh)
+    scene.collection.objects.link(obj)
+    return obj
+
+
 def render_overlay(scene, result, path, width, height):
     """Cycles CPU render (no denoising) of the sections and the stress tubes to ``path``."""
     import bpy
@@ -249,12 +271,14 @@ def render_overlay(scene, result, path, width, height):
     centre, radius = (lo + hi) / 2, max((hi - lo).length / 2, 1e-6)
     thickness = result.material["thickness_m"] / result.unit_scale
     stress_curve(scene, result, max(0.6 * thickness, radius * 0.004))
+    failing_markers(scene, result, radius * 0.025)
 
     camera = bpy.data.objects.new("Camera", bpy.data.cameras.new("Camera"))
     scene.collection.objects.link(camera)
-    fov = camera.data.angle
+    fov = camera.data.angle  # along the wider side (sensor fit AUTO)
+    fov = min(fov, 2 * math.atan(math.tan(fov / 2) * min(width, height) / max(width, height)))
     direction = Vector((1.0, -1.3, 0.8)).normalized()
-    camera.location = centre + direction * (radius / math.sin(fov / 2) * 1.05)
+    camera.location = centre + direction * (radius / math.sin(fov / 2) * 1.02)
     camera.rotation_euler = (-direction).to_track_quat('-Z', 'Y').to_euler()
     camera.data.clip_end = radius * 20
     camera.data.clip_start = radius * 0.01
