@@ -256,11 +256,20 @@ def test_cli_on_a_blend_breaks_and_is_unstable(tmp_out, scene):
     build_cantilever(scene)
     path = str(tmp_out / "cantilever.blend")
     bpy.ops.wm.save_as_mainfile(filepath=path, check_existing=False)
-    result = cli("physics", path, "--load", "Arm:0.2,0,0.15:2", "--no-render", "--out", tmp_out / "a")
+    result = cli("physics", path, "--load", "Arm:0.2,0,0.15:2", "--resolution", "320", "240",
+                 "--out", tmp_out / "a")
     assert result.returncode == 0, result.stderr
+    assert result.stdout.startswith("planar-sections: Breaks")
     report = json.loads((tmp_out / "a" / "report.json").read_text())
     assert report["stable"] and not report["holds"] and report["failing"][0]["section"] == "Arm"
-    assert report["files"]["render"] is None
+    image = bpy.data.images.load(report["files"]["render"])
+    px = np.empty(image.size[0] * image.size[1] * 4, dtype=np.float32)
+    image.pixels.foreach_get(px)
+    px = px.reshape(-1, 4)
+    red = np.count_nonzero((px[:, 0] > 0.7) & (px[:, 1] < 0.3) & (px[:, 2] < 0.3))
+    assert red > 10, "the overlay's red (over the limit) is in the picture"
+    result = cli("physics", path, "--no-render", "--out", tmp_out / "n")
+    assert json.loads((tmp_out / "n" / "report.json").read_text())["files"]["render"] is None
     bpy.ops.wm.read_factory_settings(use_empty=True)
     build_cantilever(bpy.context.scene, with_base=False)
     bpy.ops.wm.save_as_mainfile(filepath=path, check_existing=False)
