@@ -319,3 +319,19 @@ def test_separate_parts_are_reported_in_the_panel(scene):
     result = simulate()
     assert result.stable and len(result.parts) == 2
     assert any(label.startswith("Disconnected: 2 separate parts") for label in draw_panel().labels)
+
+
+def test_simulate_sliced_sections(cow):
+    """Sections from slicing (with a source) take part like imported ones."""
+    bpy.ops.planar_sections.regular_sections(style='XYZ', mode='COUNT', count=2, thickness=0.02)
+    sections = helpers.sections_in_scene()
+    assert sections and all(obj.planar_section.source == cow for obj in sections)
+    helpers.make_active(sections[0])
+    result = simulate()
+    visible = [obj.name for obj in sections if obj.planar_section.area > 0]
+    assert result.names == visible and len(result.masses) == len(visible)
+    assert result.material["thickness_m"] == pytest.approx(0.02)  # the sections' thickness
+    if result.stable:
+        assert len(result.max_ratios) == len(visible)
+    else:
+        assert result.problem and (result.floating or result.tipping)
