@@ -34,7 +34,9 @@ add_library(planar_sections_core STATIC
   src/features/feature.cpp
   src/features/normalization.cpp
   src/features/principal_axes.cpp
+  src/features/surface_distance.cpp
   src/features/reflective_symmetry.cpp
+  src/features/rotational_symmetry.cpp
   src/features/segmentation.cpp
   src/features/extract_features.cpp
   src/plane_space/plane_coordinates.cpp

@@ -166,7 +166,8 @@ def run(args, out):
     document = report.build("generate", parameters, sections, timings,
                             {"blend": blend_path, "report": report_path, "plane_space": picture})
     document["mps"] = {key: facts[key] for key in
-                       ("planes", "features", "feature_counts", "symmetries", "normalization",
+                       ("planes", "features", "feature_counts", "symmetries", "symmetry_axes",
+                        "normalization",
                         "num_segments", "segmentation_error")}
     report.write(report_path, document)
     out.write(f"planar-sections: {len(sections)} minimal sections of '{source.name}' -> "

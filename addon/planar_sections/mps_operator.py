@@ -18,7 +18,7 @@ from .operators import _SectionOperator, _poll_source, _select_only, source_obje
 
 MPS_KEY = "ps_mps"
 FEATURE_TYPES = ("global_axis", "global_pca", "symmetry_plane", "perpendicular_support",
-                 "symmetric_support", "segment_pca")
+                 "symmetric_support", "segment_pca", "symmetry_axis")
 
 # What the last run did (read by the command line for its report).
 last_run = {}
@@ -59,7 +59,11 @@ def result_facts(result):
     symmetries = [dict(normal=s.normal.tolist(), d=float(s.d), score=float(s.score),
                        mean_distance=float(s.mean_distance), source=s.source)
                   for s in result.symmetries]
+    axes = [dict(point=a.point.tolist(), direction=a.direction.tolist(), order=int(a.order),
+                 score=float(a.score), mean_distance=float(a.mean_distance), source=a.source)
+            for a in result.symmetry_axes]
     return dict(planes=planes, features=features, feature_counts=counts, symmetries=symmetries,
+                symmetry_axes=axes,
                 normalization={"center": result.center.tolist(), "scale": float(result.scale)},
                 num_segments=int(result.num_segments),
                 segmentation_error=result.segmentation_error,
@@ -93,6 +97,9 @@ class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.O
                                           "Weight of perpendicular supports (4.3.5)")
     weight_symmetric_support: _weight("Symmetric Support Weight",
                                       "Weight of symmetric supports (4.3.6)")
+    symmetry_axes: BoolProperty(name="Symmetry Axes", default=True,
+                                description="Detected rotational symmetry axes (4.3.4)")
+    weight_symmetry_axis: _weight("Symmetry Axis Weight", "Weight of rotational symmetry axes")
     segments: BoolProperty(name="Segments", default=False,
                            description="Segment the model (shape diameter function) and add each "
                                        "segment's principal planes or axis (3.3, 4.3.1); slower")
@@ -117,6 +124,7 @@ class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.O
         col.prop(self, "global_axes")
         col.prop(self, "global_pca")
         col.prop(self, "symmetry_planes")
+        col.prop(self, "symmetry_axes")
         col.prop(self, "segments")
         col = layout.column()
         for name in FEATURE_TYPES:
@@ -136,7 +144,7 @@ class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.O
                 target_planes=self.count if self.mode == 'COUNT' else 0,
                 global_axes=self.global_axes, global_pca=self.global_pca,
                 symmetry_planes=self.symmetry_planes, refine=self.refine,
-                segments=self.segments,
+                segments=self.segments, symmetry_axes=self.symmetry_axes,
                 weights={name: getattr(self, f"weight_{name}") for name in FEATURE_TYPES})
         except core.Error as exc:
             raise ValueError(f"Cannot choose sections for '{source.name}': {exc}") from None

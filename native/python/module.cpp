@@ -330,7 +330,8 @@ void bind_mps(py::module_& m) {
       .value("SYMMETRY_PLANE", FeatureType::SymmetryPlane)
       .value("PERPENDICULAR_SUPPORT", FeatureType::PerpendicularSupport)
       .value("SYMMETRIC_SUPPORT", FeatureType::SymmetricSupport)
-      .value("SEGMENT_PCA", FeatureType::SegmentPca);
+      .value("SEGMENT_PCA", FeatureType::SegmentPca)
+      .value("SYMMETRY_AXIS", FeatureType::SymmetryAxis);
   py::enum_<FeatureForm>(m, "FeatureForm")
       .value("POINT", FeatureForm::Point)
       .value("CAPSULE", FeatureForm::Capsule)
@@ -356,6 +357,13 @@ void bind_mps(py::module_& m) {
       .def_readonly("mean_distance", &SymmetryPlane::mean_distance)
       .def_readonly("score", &SymmetryPlane::score)
       .def_readonly("source", &SymmetryPlane::source);
+  py::class_<SymmetryAxis>(m, "SymmetryAxis")
+      .def_property_readonly("point", [](const SymmetryAxis& a) { return vec_array(a.point); })
+      .def_property_readonly("direction", [](const SymmetryAxis& a) { return vec_array(a.direction); })
+      .def_readonly("order", &SymmetryAxis::order)
+      .def_readonly("mean_distance", &SymmetryAxis::mean_distance)
+      .def_readonly("score", &SymmetryAxis::score)
+      .def_readonly("source", &SymmetryAxis::source);
   py::class_<MpsPlane>(m, "MpsPlane", "A chosen plane and why: its bin weight and covered features.")
       .def_readonly("plane", &MpsPlane::plane)
       .def_property_readonly("normal", [](const MpsPlane& p) { return vec_array(p.normalized.normal); })
@@ -375,6 +383,7 @@ void bind_mps(py::module_& m) {
       .def_readonly("planes", &MpsResult::planes)
       .def_readonly("features", &MpsResult::features)
       .def_readonly("symmetries", &MpsResult::symmetries)
+      .def_readonly("symmetry_axes", &MpsResult::symmetry_axes)
       .def_property_readonly("center", [](const MpsResult& r) { return vec_array(r.normalization.center); })
       .def_property_readonly("scale", [](const MpsResult& r) { return r.normalization.scale; })
       .def_property_readonly("eigenvalues", [](const MpsResult& r) { return vec_array(r.axes.eigenvalues); })
@@ -402,7 +411,7 @@ void bind_mps(py::module_& m) {
         [](const Mesh& mesh, double threshold, int target_planes, bool global_axes,
            bool global_pca, bool symmetry_planes, bool perpendicular_supports,
            bool symmetric_supports, bool refine, py::dict weights, double influence_radius,
-           int max_planes, bool segments) {
+           int max_planes, bool segments, bool symmetry_axes) {
           MpsOptions o;
           o.selection.threshold = threshold;
           o.selection.target_planes = target_planes;
@@ -413,6 +422,7 @@ void bind_mps(py::module_& m) {
           o.features.global_pca = global_pca;
           o.features.symmetry_planes = symmetry_planes;
           o.features.segments = segments;
+          o.features.symmetry_axes = symmetry_axes;
           o.refinement.enabled = refine;
           o.plane_space.influence_radius = influence_radius;
           for (const auto& [key, value] : weights) {
@@ -425,9 +435,10 @@ void bind_mps(py::module_& m) {
             else if (k == "perpendicular_support") fw.perpendicular_support = w;
             else if (k == "symmetric_support") fw.symmetric_support = w;
             else if (k == "segment_pca") fw.segment_pca = w;
+            else if (k == "symmetry_axis") fw.symmetry_axis = w;
             else throw py::value_error("unknown feature type '" + k + "' in weights (global_axis, "
                                        "global_pca, symmetry_plane, perpendicular_support, "
-                                       "symmetric_support, segment_pca)");
+                                       "symmetric_support, segment_pca, symmetry_axis)");
           }
           py::gil_scoped_release release;
           return generate_minimal_sections(mesh, o);
@@ -437,7 +448,7 @@ void bind_mps(py::module_& m) {
         py::arg("symmetry_planes") = true, py::arg("perpendicular_supports") = true,
         py::arg("symmetric_supports") = true, py::arg("refine") = true,
         py::arg("weights") = py::dict(), py::arg("influence_radius") = 0.1,
-        py::arg("max_planes") = 32, py::arg("segments") = false,
+        py::arg("max_planes") = 32, py::arg("segments") = false, py::arg("symmetry_axes") = true,
         "Automatic minimal planar sections (thesis Chapter 4): features, plane-space cover, "
         "refinement. target_planes > 0 overrides the threshold; segments=True adds the SDF "
         "segmentation's per-segment PCA features (slower).");

@@ -128,3 +128,15 @@ def test_segments_add_per_segment_features(core):
     assert set(np.unique(on.face_segment[len(t):])).isdisjoint(np.unique(on.face_segment[:len(t)]))
     seg = [f for f in on.features if f.type == core.FeatureType.SEGMENT_PCA]
     assert seg and all(f.weight == 2.0 and f.type_name == "segment_pca" for f in seg)
+
+
+def test_square_prism_has_a_four_fold_symmetry_axis(core):
+    v, t = box(0.5, 0.5, 1.0)
+    r = core.generate_minimal_sections(core.Mesh(v, t), weights={"symmetry_axis": 2.0})
+    assert len(r.symmetry_axes) == 1
+    axis = r.symmetry_axes[0]
+    assert axis.order == 4 and abs(axis.direction[2]) == pytest.approx(1.0)
+    spindles = [f for f in r.features if f.type == core.FeatureType.SYMMETRY_AXIS]
+    assert len(spindles) == 1 and spindles[0].form_name == "spindle" and spindles[0].weight == 2.0
+    off = core.generate_minimal_sections(core.Mesh(v, t), symmetry_axes=False)
+    assert off.symmetry_axes == [] and all(f.type_name != "symmetry_axis" for f in off.features)

@@ -13,6 +13,7 @@ double FeatureWeights::of(FeatureType type) const {
     case FeatureType::PerpendicularSupport: return perpendicular_support;
     case FeatureType::SymmetricSupport: return symmetric_support;
     case FeatureType::SegmentPca: return segment_pca;
+    case FeatureType::SymmetryAxis: return symmetry_axis;
   }
   return 1.0;
 }
@@ -38,6 +39,19 @@ FeatureSet extract_features(const Mesh& mesh, const FeatureOptions& options) {
       Feature f = point_feature(FeatureType::SymmetryPlane, s.plane,
                                 options.weights.symmetry_plane, "symmetry (" + s.source + ")");
       f.score = s.score;
+      f.source = static_cast<int>(i);
+      set.features.push_back(std::move(f));
+    }
+  }
+  if (options.symmetry_axes) {
+    set.symmetry_axes = detect_rotational_symmetries(mesh, set.axes, options.rotational_symmetry);
+    for (std::size_t i = 0; i < set.symmetry_axes.size(); ++i) {
+      const SymmetryAxis& a = set.symmetry_axes[i];
+      Feature f = spindle_feature(
+          FeatureType::SymmetryAxis, a.start, a.end, options.weights.symmetry_axis,
+          "rotational symmetry " + (a.order == 0 ? std::string("(continuous") :
+                                    "(order " + std::to_string(a.order)) + ", " + a.source + ")");
+      f.score = a.score;
       f.source = static_cast<int>(i);
       set.features.push_back(std::move(f));
     }

@@ -15,6 +15,7 @@ const char* feature_type_name(FeatureType type) {
     case FeatureType::PerpendicularSupport: return "perpendicular_support";
     case FeatureType::SymmetricSupport: return "symmetric_support";
     case FeatureType::SegmentPca: return "segment_pca";
+    case FeatureType::SymmetryAxis: return "symmetry_axis";
   }
   return "unknown";
 }

@@ -24,6 +24,7 @@ MpsResult generate_minimal_sections(const Mesh& mesh, const MpsOptions& options)
   result.timings.features_s = seconds_since(t0);
   result.axes = set.axes;
   result.symmetries = set.symmetries;
+  result.symmetry_axes = set.symmetry_axes;
   result.segmentation = std::move(set.segmentation);
   result.segmentation_error = set.segmentation_error;
 

@@ -9,6 +9,7 @@
 #include "planar_sections/errors.hpp"
 #include "planar_sections/features/extract_features.hpp"
 #include "planar_sections/features/normalization.hpp"
+#include "planar_sections/features/rotational_symmetry.hpp"
 #include "planar_sections/features/segmentation.hpp"
 
 namespace planar_sections {
@@ -270,6 +271,47 @@ TEST(Segmentation, OptionsAndFeatureSwitch) {
   int segment_features = 0;
   for (const Feature& f : set.features) segment_features += f.type == FeatureType::SegmentPca;
   EXPECT_GE(segment_features, 1);
+}
+
+}  // namespace
+}  // namespace planar_sections
+
+namespace planar_sections {
+namespace {
+
+using namespace test;
+
+TEST(RotationalSymmetry, CylinderAndTorusAreSurfacesOfRevolution) {
+  for (const Mesh& shape : {cylinder(0.3, 0.5, 64), torus(1.0, 0.3, 64, 24)}) {
+    const Mesh m = normalize_to_unit_cube(shape).mesh;
+    const auto axes = detect_rotational_symmetries(m, principal_axes(m));
+    ASSERT_EQ(axes.size(), 1u);
+    EXPECT_EQ(axes[0].order, 0);
+    EXPECT_NEAR(std::abs(axes[0].direction.z()), 1.0, 1e-9);
+    EXPECT_GT(axes[0].score, 0.8);
+    EXPECT_NEAR((axes[0].end - axes[0].start).norm(), m.vertices.col(2).maxCoeff() - m.vertices.col(2).minCoeff(), 1e-9);
+  }
+}
+
+TEST(RotationalSymmetry, SquarePrismHasAFourFoldAxisAndTheCowNone) {
+  const Mesh m = normalize_to_unit_cube(box({0.5, 0.5, 1.0})).mesh;
+  const auto axes = detect_rotational_symmetries(m, principal_axes(m));
+  ASSERT_EQ(axes.size(), 1u);
+  EXPECT_EQ(axes[0].order, 4);
+  EXPECT_NEAR(std::abs(axes[0].direction.z()), 1.0, 1e-9);
+  // Features: the axis is a spindle of its own type.
+  const FeatureSet set = extract_features(m);
+  int spindles = 0;
+  for (const Feature& f : set.features) {
+    if (f.type == FeatureType::SymmetryAxis) {
+      ++spindles;
+      EXPECT_EQ(f.form, FeatureForm::Spindle);
+    }
+  }
+  EXPECT_EQ(spindles, 1);
+  if (!have_data_mesh("cow")) GTEST_SKIP() << "run scripts/fetch-meshes.sh";
+  const Mesh cow = normalize_to_unit_cube(read_mesh(data_mesh("cow"))).mesh;
+  EXPECT_TRUE(detect_rotational_symmetries(cow, principal_axes(cow)).empty());
 }
 
 }  // namespace

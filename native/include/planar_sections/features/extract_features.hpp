@@ -7,6 +7,7 @@
 #include "planar_sections/features/feature.hpp"
 #include "planar_sections/features/principal_axes.hpp"
 #include "planar_sections/features/reflective_symmetry.hpp"
+#include "planar_sections/features/rotational_symmetry.hpp"
 #include "planar_sections/features/segmentation.hpp"
 
 namespace planar_sections {
@@ -20,6 +21,7 @@ struct FeatureWeights {
   double perpendicular_support = 1.0;
   double symmetric_support = 1.0;
   double segment_pca = 1.0;
+  double symmetry_axis = 1.0;
   double of(FeatureType type) const;
 };
 
@@ -27,12 +29,14 @@ struct FeatureOptions {
   bool global_axes = true;      // 4.3.2
   bool global_pca = true;       // 4.3.1
   bool symmetry_planes = true;  // 4.3.4
+  bool symmetry_axes = true;    // 4.3.4, rotational
   /// SDF segmentation and per-segment PCA (3.3, 4.3.1). Off by default: it is the expensive
   /// stage (about 1 s per 10k faces on 2 cores) and sensitive to noise.
   bool segments = false;
   FeatureWeights weights;
   PcaOptions pca;
   SymmetryOptions symmetry;
+  RotationalSymmetryOptions rotational_symmetry;
   SegmentationOptions segmentation;
 };
 
@@ -40,6 +44,7 @@ struct FeatureSet {
   std::vector<Feature> features;
   PrincipalAxes axes;
   std::vector<SymmetryPlane> symmetries;  // also present in `features` as point forms
+  std::vector<SymmetryAxis> symmetry_axes;  // also present in `features` as spindles
   Segmentation segmentation;              // empty unless options.segments
   std::string segmentation_error;         // why segmenting failed (the run goes on without)
 };

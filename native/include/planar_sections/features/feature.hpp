@@ -23,11 +23,12 @@ enum class FeatureType {
   PerpendicularSupport,  // added during selection (4.3.5), points
   SymmetricSupport,      // added during selection (4.3.6), points
   SegmentPca,            // per-segment principal planes or axis (3.3, 4.3.1)
+  SymmetryAxis,          // global rotational symmetry axes (4.3.4), spindles
 };
-inline constexpr int kFeatureTypeCount = 6;
+inline constexpr int kFeatureTypeCount = 7;
 
 /// "global_axis", "global_pca", "symmetry_plane", "perpendicular_support", "symmetric_support",
-/// "segment_pca".
+/// "segment_pca", "symmetry_axis".
 const char* feature_type_name(FeatureType type);
 /// "point", "capsule", "spindle".
 const char* feature_form_name(FeatureForm form);

@@ -43,6 +43,7 @@ struct MpsResult {
   UnitCubeNormalization normalization;
   std::vector<Feature> features;  // extracted features followed by supports added in selection
   std::vector<SymmetryPlane> symmetries;
+  std::vector<SymmetryAxis> symmetry_axes;
   PrincipalAxes axes;
   Segmentation segmentation;       // empty unless options.features.segments
   std::string segmentation_error;  // why segmenting failed (the run went on without it)
