@@ -267,3 +267,15 @@ def test_assembly_panel_draws_the_switches_and_the_problems(cow):
     bpy.types.PLANAR_SECTIONS_UL_problems.draw_item(None, bpy.context, row, None, items[0], 0, None, "")
     assert row.labels == [items[0].message]
     assert "show_overlay" in layout.props and layout.labels[0].startswith("6 sections")
+
+
+def test_deleting_a_section_removes_its_slits_from_its_partners(cow):
+    sections = xyz()
+    victim = sections[0]
+    partners = [o for o in sections[1:] if o.get("ps_slotted")]
+    before = {o.name: volume(o) for o in partners}
+    bpy.data.objects.remove(victim)
+    bpy.context.view_layer.update()
+    rest = sections[1:]
+    assert_slotted_as_core(rest)
+    assert any(volume(o) > before[o.name] * (1 + 1e-6) for o in partners)

@@ -10,7 +10,8 @@ Sections form one assembly per source object (sourceless, imported sections: per
 Slits depend on a pair of sections only, so they are cached per pair. When sections change
 (``section_objects.apply`` reports every re-slice here), only the pairs involving them are
 recomputed, with the core's ``cut_slits`` on the two sections, and only the sections whose slit
-set changed (the moved ones and their old and new partners) are rebuilt; a depsgraph handler
+set changed (the moved ones and their old and new partners) are rebuilt; a deleted section's
+partners lose its slits; a depsgraph handler
 does it after the live re-slice handler, so dragging stays interactive. The first time an
 assembly is seen, all of it is slit in one core call.
 """
@@ -247,13 +248,28 @@ def refresh_all(scene):
                     rebuild(obj)
 
 
+def note_removed(scene):
+    """Sections deleted from the scene since the slits were cut: their partners are rebuilt
+    without their slits (marked pending). Returns whether any was found."""
+    gone = [name for name in _known if scene.objects.get(name) is None]
+    for name in gone:
+        _known.discard(name)
+        _rects.pop(name, None)
+        _sections.pop(name, None)
+        for partner, slits in _rects.items():
+            if slits.pop(name, None) is not None and scene.objects.get(partner) is not None:
+                _pending[partner] = True
+    return bool(gone)
+
+
 @persistent
 def on_depsgraph_update(scene, _depsgraph):
     global _busy
-    if _busy or not _pending:
+    if _busy or not (_pending or any(scene.objects.get(n) is None for n in _known)):
         return
     _busy = True
     try:
+        note_removed(scene)
         process(scene)
     except Exception as exc:  # never raise inside a depsgraph handler
         print(f"Planar Sections: could not update the slits: {exc}")
