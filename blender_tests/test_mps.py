@@ -87,6 +87,33 @@ def test_segments_switch(cow):
     assert segment and all(f["weight"] == 1.5 for f in segment)
 
 
+def test_show_features_adds_helper_objects(cow):
+    from planar_sections import mps_operator
+
+    helpers.undo_push("before")
+    bpy.ops.planar_sections.generate_minimal_sections('EXEC_DEFAULT', True, show_features=True)
+    collection = bpy.data.collections["Features: cow"]
+    facts = mps_operator.last_run["mps"]
+    assert len(collection.objects) == len(facts["features"])
+    kinds = {o[mps_operator.FEATURE_KEY]["form"]: o for o in collection.objects}
+    assert len(kinds["spindle"].data.edges) == 1 and len(kinds["spindle"].data.polygons) == 0
+    assert len(kinds["capsule"].data.polygons) == 1
+    assert all(o.hide_render and o.display_type == 'WIRE' for o in collection.objects)
+    # The symmetry plane's square lies in the cow's symmetry plane (world coordinates).
+    plane = next(o for o in collection.objects if o[mps_operator.FEATURE_KEY]["type"] == "symmetry_plane")
+    corners = np.array([v.co for v in plane.data.vertices])
+    normal = np.cross(corners[1] - corners[0], corners[2] - corners[0])
+    normal /= np.linalg.norm(normal)
+    symmetry = facts["symmetries"][0]
+    assert abs(abs(np.dot(normal, symmetry["normal"])) - 1.0) < 1e-6
+    # Running again replaces them; undo removes them.
+    bpy.ops.planar_sections.generate_minimal_sections('EXEC_DEFAULT', True, show_features=True)
+    assert len(bpy.data.collections["Features: cow"].objects) == len(facts["features"])
+    helpers.undo()
+    helpers.undo()
+    assert "Features: cow" not in bpy.data.collections
+
+
 def cli(*args):
     return helpers.run([helpers.CLI, *map(str, args)])
 

@@ -11,6 +11,7 @@ features the plane covers (type, label, coverage, weight, score). The last run's
 import time
 
 import bpy
+import numpy as np
 from bpy.props import BoolProperty, EnumProperty, FloatProperty, IntProperty
 
 from . import native_module, section_objects, slicer_cache
@@ -70,6 +71,53 @@ def result_facts(result):
                 timings=dict(result.timings))
 
 
+FEATURE_KEY = "ps_feature"
+
+
+def features_collection_name(source):
+    return f"Features: {source.name}"
+
+
+def show_features(scene, source, result):
+    """The features as wire helper objects in the collection 'Features: <model>' (replaced on
+    each run): planes (symmetry planes, capsules at the middle of their d range) as squares, axes
+    (spindles) as lines, in the model's world coordinates. Not rendered."""
+    name = features_collection_name(source)
+    old = bpy.data.collections.get(name)
+    if old is not None:
+        for obj in list(old.objects):
+            bpy.data.objects.remove(obj, do_unlink=True)
+        bpy.data.collections.remove(old)
+    collection = bpy.data.collections.new(name)
+    scene.collection.children.link(collection)
+    center, scale = np.asarray(result.center), float(result.scale)
+    half = 0.6 / scale  # squares a little larger than the normalised unit cube
+    created = []
+    for index, f in enumerate(result.features):
+        if f.form_name == "spindle":
+            vertices = [center + np.asarray(p) / scale for p in (f.axis_start, f.axis_end)]
+            edges, faces = [(0, 1)], []
+        else:
+            n = np.asarray(f.normal, dtype=float)
+            d = float(f.d if f.form_name == "point" else 0.5 * (f.d_min + f.d_max))
+            origin = center + (d / scale) * n
+            u = np.cross(n, [0.0, 0.0, 1.0] if abs(n[2]) < 0.9 else [1.0, 0.0, 0.0])
+            u /= np.linalg.norm(u)
+            v = np.cross(n, u)
+            vertices = [origin + half * (a * u + b * v) for a, b in ((-1, -1), (1, -1), (1, 1), (-1, 1))]
+            edges, faces = [], [(0, 1, 2, 3)]
+        mesh = bpy.data.meshes.new(f"Feature {index}: {f.label}")
+        mesh.from_pydata([tuple(map(float, p)) for p in vertices], edges, faces)
+        obj = bpy.data.objects.new(mesh.name, mesh)
+        obj.display_type = 'WIRE'
+        obj.hide_render = True
+        obj[FEATURE_KEY] = {"type": f.type_name, "form": f.form_name, "label": f.label,
+                            "weight": float(f.weight), "score": float(f.score)}
+        collection.objects.link(obj)
+        created.append(obj)
+    return created
+
+
 class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.Operator):
     """Choose a minimal set of planes that covers the model's shape features and add them as sections"""
 
@@ -106,6 +154,10 @@ class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.O
     weight_segment_pca: _weight("Segment Weight", "Weight of per-segment principal features")
     refine: BoolProperty(name="Refine", default=True,
                          description="Local search maximising each section's area (4.5.2)")
+    show_features: BoolProperty(
+        name="Show Features", default=False,
+        description="Add the features (planes and axes) as wire helper objects in the "
+                    "collection 'Features: <model>'")
     thickness: FloatProperty(
         name="Thickness", default=0.01, min=1e-6, soft_min=1e-4, soft_max=0.1,
         unit='LENGTH', subtype='DISTANCE', precision=4,
@@ -130,6 +182,7 @@ class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.O
         for name in FEATURE_TYPES:
             col.prop(self, f"weight_{name}")
         layout.prop(self, "refine")
+        layout.prop(self, "show_features")
         layout.prop(self, "thickness")
 
     def run(self, context):
@@ -186,8 +239,9 @@ class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.O
             window_manager.progress_end()
         if not created:
             raise ValueError(f"None of the {len(sections)} chosen planes cuts '{source.name}'")
+        helpers = show_features(context.scene, source, result) if self.show_features else []
         _select_only(context, created)
-        last_run.update(source=source.name, objects=[o.name for o in created], sections=records,
+        last_run.update(helpers=[o.name for o in helpers], source=source.name, objects=[o.name for o in created], sections=records,
                         mps=facts, weight_map=result.weight_map, mps_s=mps_s, slice_s=slice_s,
                         build_scene_s=time.perf_counter() - started)
         self.report({'INFO'}, f"Added {len(created)} minimal sections of '{source.name}' "
