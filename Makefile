@@ -1,5 +1,6 @@
 # Planar Sections — the commands of README.md's Quick start.
-#   make demo    install what is missing, build, slice the built-in elephant into out/demo/
+#   make demo    install what is missing, build, slice the built-in elephant into out/demo/ and
+#                its automatic minimal sections into out/demo-mps/
 #   make test    install what is missing, build, run every test layer
 #   make addon   build dist/planar_sections-<version>.zip for Blender's "Install add-on from file"
 SHELL := /bin/bash
@@ -29,7 +30,8 @@ build: deps $(BUILD)/CMakeCache.txt
 
 demo: build
 	bin/planar-sections slice data/models/elephant.off --up Y --style xyz --count 4 --thickness 0.02 --out $(OUT)/demo
-	@echo "demo: outputs in $(OUT)/demo (sections.blend, report.json)"
+	bin/planar-sections generate data/models/elephant.off --style mps --preview --out $(OUT)/demo-mps
+	@echo "demo: outputs in $(OUT)/demo (sections.blend, report.json) and $(OUT)/demo-mps (minimal sections: also plane_space.png, preview.png)"
 
 test: build meshes
 	$(MAKE) test-native test-python test-blender test-ui

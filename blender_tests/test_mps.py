@@ -143,12 +143,26 @@ def test_cli_generate_mps_writes_blend_report_and_picture(tmp_out):
     bpy.data.images.remove(image)
 
 
+def test_cli_generate_preview_render(tmp_out):
+    out = tmp_out / "elephant"
+    result = cli("generate", helpers.ROOT + "/data/models/elephant.off", "--preview", "--out", out)
+    assert result.returncode == 0, result.stderr
+    image = bpy.data.images.load(str(out / "preview.png"))
+    assert tuple(image.size) == (480, 360)
+    pixels = np.array(image.pixels[:]).reshape(-1, 4)[:, :3]
+    bpy.data.images.remove(image)
+    assert pixels.std() > 0.02  # the sections are visible against the background
+    with open(os.path.join(out, "report.json"), encoding="utf-8") as handle:
+        assert json.load(handle)["outputs"]["preview"].endswith("preview.png")
+
+
 def test_cli_generate_plane_count_and_errors(tmp_out):
     out = tmp_out / "camel"
     result = cli("generate", helpers.mesh_path("camel.off"), "--planes", 3, "--out", out)
     assert result.returncode == 0, result.stderr
     with open(os.path.join(out, "report.json"), encoding="utf-8") as handle:
         assert json.load(handle)["num_sections"] == 3
+    assert not os.path.exists(out / "preview.png")  # only with --preview
     bad = cli("generate", helpers.mesh_path("camel.off"), "--threshold", 1, "--planes", 2,
               "--out", out)
     assert bad.returncode == 2 and "not allowed" in bad.stderr

@@ -5,7 +5,8 @@ automatic minimal planar sections (issue 3, thesis Chapter 4).
 Writes DIR/sections.blend (the model and its section objects), DIR/report.json (the planes with
 their bin weights and covered features, the features found per type with their scores, the
 symmetry planes, timings per stage) and DIR/plane_space.png (the (θ, φ) weight map at
-initialisation: θ left to right 0–360°, φ bottom to top −90–90°, black 0 to white the maximum).
+initialisation: θ left to right 0–360°, φ bottom to top −90–90°, black 0 to white the maximum);
+with ``--preview`` also DIR/preview.png, a Cycles (CPU) render of the sections.
 ``--style stacked|xyz|radial`` runs the regular slicing of ``slice`` instead.
 """
 
@@ -41,6 +42,8 @@ def add_parser(commands, positive_float, positive_int, non_negative_float):
                              "planes or axis (slower)")
     parser.add_argument("--no-refine", action="store_true",
                         help="mps: keep the plane-space bins (no area refinement)")
+    parser.add_argument("--preview", action="store_true",
+                        help="mps: also render OUT/preview.png of the sections (Cycles, CPU)")
     parser.add_argument("--thickness", type=positive_float,
                         help="material thickness in model units (default 1%% of the largest "
                              "bounding-box extent)")
@@ -89,6 +92,55 @@ def write_weight_map(path, weight_map):
         image.save()
     finally:
         bpy.data.images.remove(image)
+
+
+def render_preview(path, sections, size=(480, 360), samples=16):
+    """A PNG of the section objects (the source hidden), seen from the front-right above, by
+    Cycles on the CPU so it works headless."""
+    import bpy
+    import numpy as np
+    from mathutils import Vector
+
+    scene = bpy.context.scene
+    hidden = [o for o in scene.objects if o not in sections and not o.hide_render]
+    for obj in hidden:
+        obj.hide_render = True
+    corners = np.array([(o.matrix_world @ Vector(c))[:] for o in sections for c in o.bound_box])
+    low, high = corners.min(axis=0), corners.max(axis=0)
+    center, radius = (low + high) / 2.0, float(np.linalg.norm(high - low)) / 2.0 or 1.0
+    camera_data = bpy.data.cameras.new("Preview camera")
+    camera_data.lens = 50.0
+    camera = bpy.data.objects.new("Preview camera", camera_data)
+    direction = Vector((1.0, -1.4, 0.9)).normalized()
+    camera.location = Vector(center.tolist()) + direction * radius * 3.2
+    camera.rotation_euler = (-direction).to_track_quat('-Z', 'Y').to_euler()
+    sun_data = bpy.data.lights.new("Preview sun", 'SUN')
+    sun_data.energy = 3.0
+    sun = bpy.data.objects.new("Preview sun", sun_data)
+    sun.rotation_euler = direction.to_track_quat('Z', 'Y').to_euler()
+    for obj in (camera, sun):
+        scene.collection.objects.link(obj)
+    previous = (scene.camera, scene.render.engine, scene.render.filepath)
+    try:
+        scene.camera = camera
+        scene.render.engine = 'CYCLES'
+        scene.cycles.device = 'CPU'
+        scene.cycles.samples = samples
+        scene.cycles.use_denoising = False  # Debian's Blender has no OpenImageDenoise
+        scene.render.resolution_x, scene.render.resolution_y = size
+        scene.render.resolution_percentage = 100
+        scene.render.image_settings.file_format = 'PNG'
+        scene.render.filepath = path
+        if scene.world is None:
+            scene.world = bpy.data.worlds.new("Preview world")
+        scene.world.color = (0.25, 0.27, 0.3)
+        bpy.ops.render.render(write_still=True)
+    finally:
+        scene.camera, scene.render.engine, scene.render.filepath = previous
+        for obj in (camera, sun):
+            bpy.data.objects.remove(obj, do_unlink=True)
+        for obj in hidden:
+            obj.hide_render = False
 
 
 def run(args, out):
@@ -144,6 +196,11 @@ def run(args, out):
     started_save = time.perf_counter()
     picture = os.path.join(out_dir, "plane_space.png")
     write_weight_map(picture, np.asarray(run_info["weight_map"]))
+    outputs = {"plane_space": picture}
+    if args.preview:
+        preview = os.path.join(out_dir, "preview.png")
+        render_preview(preview, [bpy.data.objects[name] for name in run_info["objects"]])
+        outputs["preview"] = preview
     blend_path = os.path.join(out_dir, "sections.blend")
     try:
         bpy.ops.wm.save_as_mainfile(filepath=blend_path, check_existing=False)
@@ -164,7 +221,7 @@ def run(args, out):
     timings["total"] = time.perf_counter() - started
     report_path = os.path.join(out_dir, "report.json")
     document = report.build("generate", parameters, sections, timings,
-                            {"blend": blend_path, "report": report_path, "plane_space": picture})
+                            {"blend": blend_path, "report": report_path, **outputs})
     document["mps"] = {key: facts[key] for key in
                        ("planes", "features", "feature_counts", "symmetries", "symmetry_axes",
                         "normalization",
