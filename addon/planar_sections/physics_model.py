@@ -24,6 +24,9 @@ MIN_CROSS_SECTION = 5e-4
 RAMP = ((0.0, 0.25, 1.0), (0.0, 0.8, 0.2), (1.0, 0.9, 0.0), (1.0, 0.5, 0.0), (1.0, 0.0, 0.0))
 
 
+_serial = 0
+
+
 class PhysicsError(ValueError):
     """The model cannot be simulated (no sections, bad material, zero gravity...): a message."""
 
@@ -72,6 +75,7 @@ class PhysicsResult:
     converged: bool = False
     residual: float = 0.0
     timings: dict = field(default_factory=dict)        # seconds
+    serial: int = 0                                    # distinct per run (drawing caches)
 
     @property
     def holds(self):
@@ -182,6 +186,8 @@ def simulate(core, plates, loads, mat, *, unit_scale=1.0, gravity=(0.0, 0.0, -9.
     close to the lowest point touch the ground (hand-made models' feet are rarely level to
     0.1 mm)."""
     started = time.perf_counter()
+    global _serial
+    _serial += 1
     if not plates:
         raise PhysicsError("there are no sections to simulate")
     if not (math.isfinite(unit_scale) and unit_scale > 0):
@@ -235,7 +241,7 @@ def simulate(core, plates, loads, mat, *, unit_scale=1.0, gravity=(0.0, 0.0, -9.
         tipping=sorted({names[i] for i in eq.tipping}),
         masses=[float(p.mass) for p in eq.plates], max_ratios=[0.0] * len(names),
         loads=load_records, iterations=int(eq.iterations), converged=bool(eq.converged),
-        residual=float(eq.residual))
+        residual=float(eq.residual), serial=_serial)
     result.parts = [[names[i] for i in part] for part in
                     connected_parts(len(names), [(j.a, j.b) for j in assembly.joints])]
     result.segments = np.zeros((0, 6))

@@ -10,7 +10,7 @@ import numpy as np
 from . import physics_model, physics_run
 
 _handle = None
-_batches = {}   # scene name -> (result id, shader, batch, uses polyline uniforms)
+_batches = {}   # scene name -> (result serial, shader, batch, uses polyline uniforms)
 
 
 def line_arrays(result, lift=1.05):
@@ -53,11 +53,11 @@ def _draw():
     from gpu_extras.batch import batch_for_shader
 
     cached = _batches.get(scene.name_full)
-    if cached is None or cached[0] != id(result):
+    if cached is None or cached[0] != result.serial:
         shader, polyline = _shader()
         positions, colours = line_arrays(result)
         batch = batch_for_shader(shader, 'LINES', {"pos": positions, "color": colours})
-        cached = (id(result), shader, batch, polyline)
+        cached = (result.serial, shader, batch, polyline)
         _batches[scene.name_full] = cached
     _, shader, batch, polyline = cached
     gpu.state.blend_set('ALPHA')

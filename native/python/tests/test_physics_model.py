@@ -92,3 +92,10 @@ def test_separate_parts_are_reported(core):
     assert r.to_json()["num_parts"] == 2
     assert pm.connected_parts(4, [(0, 1), (2, 3), (1, 0)]) == [[0, 1], [2, 3]]
     assert len(pm.simulate(core, one, [], mat).parts) == 1
+
+
+def test_every_run_has_its_own_serial(core):
+    mat = pm.material(core, "acrylic")
+    a = pm.simulate(core, cantilever(), [], mat)
+    b = pm.simulate(core, cantilever(), [], mat)
+    assert b.serial > a.serial > 0
