@@ -95,6 +95,23 @@ TEST(PlateStress, HolesWeakenAPlate) {
   EXPECT_NEAR(solid.length, 0.003, 1e-9);  // one of the two 3 mm ligaments beside the hole
 }
 
+TEST(PlateStress, ChordsShorterThanMinLengthAreSkipped) {
+  const Material m = material_preset("acrylic");
+  const PlateAssembly a = make_assembly(test::cantilever(0.03, m.thickness), m,
+                                        {{2, {0.2, 0, 0.15}, {0, 0, -2.0}}});
+  const EquilibriumResult e = solve_equilibrium(a);
+  ASSERT_TRUE(e.stable);
+  StressOptions o;
+  const StressResult all = analyse_stress(a, e, o);
+  o.min_length = 0.031;  // wider than the arm: every chord across it goes
+  const StressResult long_only = analyse_stress(a, e, o);
+  EXPECT_LT(long_only.plates[2].num_cross_sections, all.plates[2].num_cross_sections);
+  EXPECT_GT(long_only.plates[2].num_cross_sections, 0);  // chords along the arm remain
+  EXPECT_GE((long_only.plates[2].worst.p1 - long_only.plates[2].worst.p0).norm(), 0.031);
+  o.min_length = -1.0;
+  EXPECT_THROW(analyse_stress(a, e, o), Error);
+}
+
 TEST(PlateStress, UnstableModelsAreNotAnalysed) {
   const Material m = material_preset("acrylic");
   const PlateAssembly a = make_assembly(test::water_glass(3, 0.01, m.thickness, 0), m, {});
