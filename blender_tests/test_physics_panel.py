@@ -60,6 +60,8 @@ def test_material_presets_match_the_core():
     core = helpers.core()
     names = [item[0] for item in physics_props.MATERIALS if item[0] != 'custom']
     assert sorted(names) == sorted(core.material_preset_names())
+    from planar_sections import cli_physics
+    assert sorted(cli_physics.MATERIAL_CHOICES) == sorted(core.material_preset_names())
 
 
 def test_simulate_a_built_assembly_and_weights_change_it(scene):
@@ -284,6 +286,7 @@ def test_cli_on_a_blend_breaks_and_is_unstable(tmp_out, scene):
     (["--load", "Arm:0,0:1"], ["three numbers"]),
     (["--load", "Arm:0,0,0:-1"], ["mass"]),
     (["--material", "balsa"], ["invalid choice"]),
+    (["--safety-factor", "0.5"], ["at least 1"]),
 ])
 def test_cli_bad_arguments(tmp_out, scene, args, words):
     build_cantilever(scene)
