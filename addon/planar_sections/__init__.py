@@ -25,6 +25,8 @@ _OPTIONAL_MODULE_NAMES = ("gizmos", "flatfab_import", "sheet_objects",
                           # issue 4: slits on the solids, assembly checks (in this order)
                           "assembly_properties", "slit_display", "assembly_check",
                           "assembly_overlay", "assembly_panel")
+# issue 5: physics (weights, simulation, stress overlay, Physics panel)
+_OPTIONAL_MODULE_NAMES += ("physics_addon",)
 # issue 3: Generate Minimal Sections (operator and its panel)
 _OPTIONAL_MODULE_NAMES += ("mps_operator",)
 
