@@ -77,6 +77,17 @@ def test_weights_and_switches_reach_the_core(cow):
     assert all(f["weight"] == 3.0 for f in facts["features"] if f["type"] == "global_pca")
 
 
+def test_ridges_switch(cow):
+    from planar_sections import mps_operator
+
+    bpy.ops.planar_sections.generate_minimal_sections(ridges=True, weight_ridge=0.5)
+    facts = mps_operator.last_run["mps"]
+    assert facts["num_ridges"] >= 10
+    ridge = [f for f in facts["features"] if f["type"] == "ridge"]
+    assert len(ridge) >= facts["num_ridges"]
+    assert all(f["form"] == "spindle" for f in ridge)
+
+
 def test_segments_switch(cow):
     from planar_sections import mps_operator
 

@@ -38,6 +38,7 @@ add_library(planar_sections_core STATIC
   src/features/reflective_symmetry.cpp
   src/features/rotational_symmetry.cpp
   src/features/segmentation.cpp
+  src/features/ridges.cpp
   src/features/extract_features.cpp
   src/plane_space/plane_coordinates.cpp
   src/plane_space/plane_space.cpp

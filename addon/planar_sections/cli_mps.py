@@ -40,6 +40,8 @@ def add_parser(commands, positive_float, positive_int, non_negative_float):
     parser.add_argument("--segments", action="store_true",
                         help="mps: also segment the model and use each segment's principal "
                              "planes or axis (slower)")
+    parser.add_argument("--ridges", action="store_true",
+                        help="mps: also use ridge and valley curves (slower)")
     parser.add_argument("--no-refine", action="store_true",
                         help="mps: keep the plane-space bins (no area refinement)")
     parser.add_argument("--preview", action="store_true",
@@ -175,7 +177,8 @@ def run(args, out):
         extent = float((corners.max(axis=0) - corners.min(axis=0)).max()) if len(corners) else 0.0
         thickness = max(0.01 * extent, 1e-6)
     options = dict(thickness=thickness, refine=not args.no_refine,
-                   global_axes=not args.no_global_axes, segments=args.segments)
+                   global_axes=not args.no_global_axes, segments=args.segments,
+                   ridges=args.ridges)
     if args.planes is not None:
         options.update(mode='COUNT', count=args.planes)
     else:
@@ -213,7 +216,8 @@ def run(args, out):
     parameters = {"model": model, "object": source.name, "style": "mps",
                   "threshold": options.get("threshold"), "planes": args.planes,
                   "thickness": thickness, "refine": options["refine"],
-                  "global_axes": options["global_axes"], "segments": args.segments}
+                  "global_axes": options["global_axes"], "segments": args.segments,
+                  "ridges": args.ridges}
     timings = {"load": load_s, "features": facts["timings"]["features"],
                "select": facts["timings"]["select"], "refine": facts["timings"]["refine"],
                "mps": run_info["mps_s"], "slice": run_info["slice_s"],
@@ -225,7 +229,7 @@ def run(args, out):
     document["mps"] = {key: facts[key] for key in
                        ("planes", "features", "feature_counts", "symmetries", "symmetry_axes",
                         "normalization",
-                        "num_segments", "segmentation_error")}
+                        "num_segments", "num_ridges", "segmentation_error")}
     report.write(report_path, document)
     out.write(f"planar-sections: {len(sections)} minimal sections of '{source.name}' -> "
               f"{blend_path}, {report_path}\n")

@@ -19,7 +19,7 @@ from .operators import _SectionOperator, _poll_source, _select_only, source_obje
 
 MPS_KEY = "ps_mps"
 FEATURE_TYPES = ("global_axis", "global_pca", "symmetry_plane", "perpendicular_support",
-                 "symmetric_support", "segment_pca", "symmetry_axis")
+                 "symmetric_support", "segment_pca", "symmetry_axis", "ridge")
 
 # What the last run did (read by the command line for its report).
 last_run = {}
@@ -66,7 +66,7 @@ def result_facts(result):
     return dict(planes=planes, features=features, feature_counts=counts, symmetries=symmetries,
                 symmetry_axes=axes,
                 normalization={"center": result.center.tolist(), "scale": float(result.scale)},
-                num_segments=int(result.num_segments),
+                num_segments=int(result.num_segments), num_ridges=len(result.ridges),
                 segmentation_error=result.segmentation_error,
                 timings=dict(result.timings))
 
@@ -148,6 +148,10 @@ class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.O
     symmetry_axes: BoolProperty(name="Symmetry Axes", default=True,
                                 description="Detected rotational symmetry axes (4.3.4)")
     weight_symmetry_axis: _weight("Symmetry Axis Weight", "Weight of rotational symmetry axes")
+    ridges: BoolProperty(name="Ridges", default=False,
+                         description="Ridge and valley curves split into segments, each weighted "
+                                     "by its length (3.2.5, 4.3.3); slower")
+    weight_ridge: _weight("Ridge Weight", "Weight of ridge/valley segments, per unit of length")
     segments: BoolProperty(name="Segments", default=False,
                            description="Segment the model (shape diameter function) and add each "
                                        "segment's principal planes or axis (3.3, 4.3.1); slower")
@@ -177,6 +181,7 @@ class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.O
         col.prop(self, "global_pca")
         col.prop(self, "symmetry_planes")
         col.prop(self, "symmetry_axes")
+        col.prop(self, "ridges")
         col.prop(self, "segments")
         col = layout.column()
         for name in FEATURE_TYPES:
@@ -197,7 +202,7 @@ class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.O
                 target_planes=self.count if self.mode == 'COUNT' else 0,
                 global_axes=self.global_axes, global_pca=self.global_pca,
                 symmetry_planes=self.symmetry_planes, refine=self.refine,
-                segments=self.segments, symmetry_axes=self.symmetry_axes,
+                segments=self.segments, symmetry_axes=self.symmetry_axes, ridges=self.ridges,
                 weights={name: getattr(self, f"weight_{name}") for name in FEATURE_TYPES})
         except core.Error as exc:
             raise ValueError(f"Cannot choose sections for '{source.name}': {exc}") from None

@@ -331,7 +331,8 @@ void bind_mps(py::module_& m) {
       .value("PERPENDICULAR_SUPPORT", FeatureType::PerpendicularSupport)
       .value("SYMMETRIC_SUPPORT", FeatureType::SymmetricSupport)
       .value("SEGMENT_PCA", FeatureType::SegmentPca)
-      .value("SYMMETRY_AXIS", FeatureType::SymmetryAxis);
+      .value("SYMMETRY_AXIS", FeatureType::SymmetryAxis)
+      .value("RIDGE", FeatureType::Ridge);
   py::enum_<FeatureForm>(m, "FeatureForm")
       .value("POINT", FeatureForm::Point)
       .value("CAPSULE", FeatureForm::Capsule)
@@ -394,6 +395,22 @@ void bind_mps(py::module_& m) {
         return a;
       }, "Segment of each input triangle (-1: none); empty without segments=True.")
       .def_readonly("segmentation_error", &MpsResult::segmentation_error)
+      .def_property_readonly("ridges", [](const MpsResult& r) {
+        py::list out;
+        for (const RidgeCurve& c : r.ridges) {
+          py::array_t<double> pts({static_cast<py::ssize_t>(c.points.size()), py::ssize_t(3)});
+          auto w = pts.mutable_unchecked<2>();
+          for (std::size_t i = 0; i < c.points.size(); ++i)
+            for (int k = 0; k < 3; ++k) w(i, k) = c.points[i][k];
+          py::dict d;
+          d["points"] = pts;
+          d["valley"] = c.valley;
+          d["length"] = c.length;
+          d["strength"] = c.strength;
+          out.append(d);
+        }
+        return out;
+      }, "Ridge/valley curves kept (normalised coordinates): points (k,3), valley, length, strength.")
       .def_property_readonly("timings", [](const MpsResult& r) {
         py::dict d;
         d["features"] = r.timings.features_s;
@@ -411,7 +428,7 @@ void bind_mps(py::module_& m) {
         [](const Mesh& mesh, double threshold, int target_planes, bool global_axes,
            bool global_pca, bool symmetry_planes, bool perpendicular_supports,
            bool symmetric_supports, bool refine, py::dict weights, double influence_radius,
-           int max_planes, bool segments, bool symmetry_axes) {
+           int max_planes, bool segments, bool symmetry_axes, bool ridges) {
           MpsOptions o;
           o.selection.threshold = threshold;
           o.selection.target_planes = target_planes;
@@ -423,6 +440,7 @@ void bind_mps(py::module_& m) {
           o.features.symmetry_planes = symmetry_planes;
           o.features.segments = segments;
           o.features.symmetry_axes = symmetry_axes;
+          o.features.ridges = ridges;
           o.refinement.enabled = refine;
           o.plane_space.influence_radius = influence_radius;
           for (const auto& [key, value] : weights) {
@@ -436,9 +454,10 @@ void bind_mps(py::module_& m) {
             else if (k == "symmetric_support") fw.symmetric_support = w;
             else if (k == "segment_pca") fw.segment_pca = w;
             else if (k == "symmetry_axis") fw.symmetry_axis = w;
+            else if (k == "ridge") fw.ridge = w;
             else throw py::value_error("unknown feature type '" + k + "' in weights (global_axis, "
                                        "global_pca, symmetry_plane, perpendicular_support, "
-                                       "symmetric_support, segment_pca, symmetry_axis)");
+                                       "symmetric_support, segment_pca, symmetry_axis, ridge)");
           }
           py::gil_scoped_release release;
           return generate_minimal_sections(mesh, o);
@@ -449,6 +468,7 @@ void bind_mps(py::module_& m) {
         py::arg("symmetric_supports") = true, py::arg("refine") = true,
         py::arg("weights") = py::dict(), py::arg("influence_radius") = 0.1,
         py::arg("max_planes") = 32, py::arg("segments") = false, py::arg("symmetry_axes") = true,
+        py::arg("ridges") = false,
         "Automatic minimal planar sections (thesis Chapter 4): features, plane-space cover, "
         "refinement. target_planes > 0 overrides the threshold; segments=True adds the SDF "
         "segmentation's per-segment PCA features (slower).");

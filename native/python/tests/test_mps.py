@@ -140,3 +140,23 @@ def test_square_prism_has_a_four_fold_symmetry_axis(core):
     assert len(spindles) == 1 and spindles[0].form_name == "spindle" and spindles[0].weight == 2.0
     off = core.generate_minimal_sections(core.Mesh(v, t), symmetry_axes=False)
     assert off.symmetry_axes == [] and all(f.type_name != "symmetry_axis" for f in off.features)
+
+
+def rounded_box(level=4, p=8.0):
+    v, t = icosphere(level)
+    s = (np.abs(v) ** p).sum(axis=1) ** (1.0 / p)
+    return np.ascontiguousarray(v / s[:, None]), t
+
+
+def test_ridges_of_a_rounded_box(core):
+    v, t = rounded_box()
+    mesh = core.Mesh(v, t)
+    assert core.generate_minimal_sections(mesh).ridges == []
+    r = core.generate_minimal_sections(mesh, ridges=True, weights={"ridge": 2.0})
+    assert len(r.ridges) >= 8
+    for curve in r.ridges:
+        assert curve["points"].shape[1] == 3 and curve["length"] > 0.05 and not curve["valley"]
+    segments = [f for f in r.features if f.type == core.FeatureType.RIDGE]
+    assert segments and all(f.form_name == "spindle" for f in segments)
+    for f in segments:
+        assert f.weight == pytest.approx(2.0 * np.linalg.norm(f.axis_end - f.axis_start))

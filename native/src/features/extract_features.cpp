@@ -14,6 +14,7 @@ double FeatureWeights::of(FeatureType type) const {
     case FeatureType::SymmetricSupport: return symmetric_support;
     case FeatureType::SegmentPca: return segment_pca;
     case FeatureType::SymmetryAxis: return symmetry_axis;
+    case FeatureType::Ridge: return ridge;
   }
   return 1.0;
 }
@@ -55,6 +56,11 @@ FeatureSet extract_features(const Mesh& mesh, const FeatureOptions& options) {
       f.source = static_cast<int>(i);
       set.features.push_back(std::move(f));
     }
+  }
+  if (options.ridges) {
+    RidgeSet r = detect_ridges(mesh, options.ridge, options.weights.ridge);
+    set.ridges = std::move(r.curves);
+    for (Feature& f : r.features) set.features.push_back(std::move(f));
   }
   if (options.segments) {
     try {

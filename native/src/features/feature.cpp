@@ -16,6 +16,7 @@ const char* feature_type_name(FeatureType type) {
     case FeatureType::SymmetricSupport: return "symmetric_support";
     case FeatureType::SegmentPca: return "segment_pca";
     case FeatureType::SymmetryAxis: return "symmetry_axis";
+    case FeatureType::Ridge: return "ridge";
   }
   return "unknown";
 }

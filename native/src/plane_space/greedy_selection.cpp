@@ -3,7 +3,9 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <thread>
 
 #include "planar_sections/errors.hpp"
 
@@ -48,7 +50,27 @@ SelectionResult select_planes(const PlaneSpace& space, std::vector<Feature> feat
   };
   std::vector<Feature> input = std::move(features);
   features.clear();
-  for (Feature& f : input) add_feature(std::move(f));
+  // The initial features' coverage lists on all cores (spindles cost a 1D search per bin).
+  std::vector<std::vector<BinCoverage>> lists(input.size());
+  {
+    const unsigned workers = std::max(1u, std::min<unsigned>(std::thread::hardware_concurrency(),
+                                                             static_cast<unsigned>(input.size())));
+    std::atomic<std::size_t> next{0};
+    std::vector<std::thread> pool;
+    for (unsigned w = 0; w < workers; ++w) {
+      pool.emplace_back([&] {
+        for (std::size_t i = next++; i < input.size(); i = next++) lists[i] = space.coverage(input[i]);
+      });
+    }
+    for (std::thread& t : pool) t.join();
+  }
+  for (std::size_t i = 0; i < input.size(); ++i) {
+    for (const BinCoverage& c : lists[i]) weights[c.bin] += input[i].weight * c.coverage;
+    cover.push_back(std::move(lists[i]));
+    features.push_back(std::move(input[i]));
+    active.push_back(true);
+    spawned.push_back(false);
+  }
 
   SelectionResult result;
   result.initial_weights.assign(weights.begin(), weights.end());
@@ -88,7 +110,11 @@ SelectionResult select_planes(const PlaneSpace& space, std::vector<Feature> feat
     if (options.perpendicular_supports) {
       for (const CoveredFeature& cf : chosen.covered) {
         const Feature& f = features[cf.feature];
-        if (f.form != FeatureForm::Spindle || spawned[cf.feature]) continue;
+        // Axes only: a ridge segment is a short local feature (weighted by its length); a unit
+        // support per segment would outweigh the ridges themselves.
+        if (f.form != FeatureForm::Spindle || f.type == FeatureType::Ridge || spawned[cf.feature]) {
+          continue;
+        }
         spawned[cf.feature] = true;
         const Eigen::Vector3d n = chosen.plane.normal.cross(f.axis_direction());
         if (n.norm() < 1e-9) continue;

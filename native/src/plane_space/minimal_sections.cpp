@@ -26,6 +26,7 @@ MpsResult generate_minimal_sections(const Mesh& mesh, const MpsOptions& options)
   result.symmetries = set.symmetries;
   result.symmetry_axes = set.symmetry_axes;
   result.segmentation = std::move(set.segmentation);
+  result.ridges = std::move(set.ridges);
   result.segmentation_error = set.segmentation_error;
 
   SelectionOptions sel = options.selection;

@@ -91,7 +91,10 @@ std::vector<BinCoverage> PlaneSpace::coverage(const Feature& f) const {
             std::min(std::abs(f.d - db), std::abs(f.d + db)) >= r) {
           continue;
         }
-        if (f.form == FeatureForm::Spindle && std::abs(n0.dot(mid) - db) - p_perp * r >= r) {
+        // Spindle: the angle is at least lb and moving the normal by at most r shifts the
+        // plane through the axis midpoint by at most p_perp · r.
+        if (f.form == FeatureForm::Spindle &&
+            lb + std::max(0.0, std::abs(n0.dot(mid) - db) - p_perp * r) >= r) {
           continue;
         }
         const double dist = feature_distance(f, {n, db});

@@ -316,3 +316,50 @@ TEST(RotationalSymmetry, SquarePrismHasAFourFoldAxisAndTheCowNone) {
 
 }  // namespace
 }  // namespace planar_sections
+
+namespace planar_sections {
+namespace {
+
+using namespace test;
+
+// A box with rounded edges: a superellipsoid |x|^p + |y|^p + |z|^p = 1 (p = 8) from an
+// icosphere; its ridges run along the box's 12 edges.
+Mesh rounded_box(int level, double p) {
+  Mesh m = icosphere(1.0, level);
+  for (Eigen::Index i = 0; i < m.vertices.rows(); ++i) {
+    Eigen::Vector3d v = m.vertices.row(i).transpose();
+    const double s = std::pow(std::pow(std::abs(v.x()), p) + std::pow(std::abs(v.y()), p) +
+                              std::pow(std::abs(v.z()), p), 1.0 / p);
+    m.vertices.row(i) = (v / s).transpose();
+  }
+  return m;
+}
+
+TEST(Ridges, RoundedBoxHasRidgesAlongItsEdges) {
+  const Mesh m = normalize_to_unit_cube(rounded_box(5, 8.0)).mesh;
+  const RidgeSet r = detect_ridges(m, {}, 1.0);
+  ASSERT_FALSE(r.features.empty());
+  double along_edges = 0.0, total = 0.0;
+  for (const Feature& f : r.features) {
+    EXPECT_EQ(f.type, FeatureType::Ridge);
+    EXPECT_EQ(f.form, FeatureForm::Spindle);
+    const double length = (f.axis_end - f.axis_start).norm();
+    EXPECT_NEAR(f.weight, length, 1e-12);  // weight × length
+    total += length;
+    // Along an axis, with the two other coordinates near the edge (±0.5).
+    const Eigen::Vector3d dir = f.axis_direction().cwiseAbs();
+    Eigen::Index axis;
+    if (dir.maxCoeff(&axis) < 0.98) continue;
+    const Eigen::Vector3d mid = f.axis_midpoint().cwiseAbs();
+    bool on_edge = true;
+    for (int k = 0; k < 3; ++k) on_edge &= k == axis || mid[k] > 0.4;
+    if (on_edge) along_edges += length;
+  }
+  EXPECT_GT(along_edges, 0.8 * total) << along_edges << " of " << total;
+  EXPECT_GT(total, 4.0);  // most of the 12 unit edges
+  // A sphere has no ridges above the threshold.
+  EXPECT_TRUE(detect_ridges(normalize_to_unit_cube(icosphere(1.0, 4)).mesh, {}, 1.0).features.empty());
+}
+
+}  // namespace
+}  // namespace planar_sections

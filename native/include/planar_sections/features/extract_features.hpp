@@ -7,6 +7,7 @@
 #include "planar_sections/features/feature.hpp"
 #include "planar_sections/features/principal_axes.hpp"
 #include "planar_sections/features/reflective_symmetry.hpp"
+#include "planar_sections/features/ridges.hpp"
 #include "planar_sections/features/rotational_symmetry.hpp"
 #include "planar_sections/features/segmentation.hpp"
 
@@ -22,6 +23,7 @@ struct FeatureWeights {
   double symmetric_support = 1.0;
   double segment_pca = 1.0;
   double symmetry_axis = 1.0;
+  double ridge = 1.0;  // per unit of (normalised) segment length (4.3.3)
   double of(FeatureType type) const;
 };
 
@@ -33,11 +35,14 @@ struct FeatureOptions {
   /// SDF segmentation and per-segment PCA (3.3, 4.3.1). Off by default: it is the expensive
   /// stage (about 1 s per 10k faces on 2 cores) and sensitive to noise.
   bool segments = false;
+  /// Ridge and valley segments (3.2.5, 4.3.3). Off by default (jet fitting at every vertex).
+  bool ridges = false;
   FeatureWeights weights;
   PcaOptions pca;
   SymmetryOptions symmetry;
   RotationalSymmetryOptions rotational_symmetry;
   SegmentationOptions segmentation;
+  RidgeOptions ridge;
 };
 
 struct FeatureSet {
@@ -45,6 +50,7 @@ struct FeatureSet {
   PrincipalAxes axes;
   std::vector<SymmetryPlane> symmetries;  // also present in `features` as point forms
   std::vector<SymmetryAxis> symmetry_axes;  // also present in `features` as spindles
+  std::vector<RidgeCurve> ridges;         // empty unless options.ridges
   Segmentation segmentation;              // empty unless options.segments
   std::string segmentation_error;         // why segmenting failed (the run goes on without)
 };

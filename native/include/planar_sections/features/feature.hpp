@@ -24,11 +24,12 @@ enum class FeatureType {
   SymmetricSupport,      // added during selection (4.3.6), points
   SegmentPca,            // per-segment principal planes or axis (3.3, 4.3.1)
   SymmetryAxis,          // global rotational symmetry axes (4.3.4), spindles
+  Ridge,                 // ridge and valley line segments (3.2.5, 4.3.3), spindles
 };
-inline constexpr int kFeatureTypeCount = 7;
+inline constexpr int kFeatureTypeCount = 8;
 
 /// "global_axis", "global_pca", "symmetry_plane", "perpendicular_support", "symmetric_support",
-/// "segment_pca", "symmetry_axis".
+/// "segment_pca", "symmetry_axis", "ridge".
 const char* feature_type_name(FeatureType type);
 /// "point", "capsule", "spindle".
 const char* feature_form_name(FeatureForm form);

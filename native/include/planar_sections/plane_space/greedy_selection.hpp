@@ -20,7 +20,7 @@ struct SelectionOptions {
   int target_planes = 0;
   /// Safety bound on the number of planes with the threshold. Default 32.
   int max_planes = 32;
-  bool perpendicular_supports = true;  // 4.3.5
+  bool perpendicular_supports = true;  // 4.3.5, for axis spindles (not ridge segments)
   bool symmetric_supports = true;      // 4.3.6
   double perpendicular_support_weight = 1.0;
   double symmetric_support_weight = 1.0;

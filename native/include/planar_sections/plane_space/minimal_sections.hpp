@@ -45,6 +45,7 @@ struct MpsResult {
   std::vector<SymmetryPlane> symmetries;
   std::vector<SymmetryAxis> symmetry_axes;
   PrincipalAxes axes;
+  std::vector<RidgeCurve> ridges;  // empty unless options.features.ridges
   Segmentation segmentation;       // empty unless options.features.segments
   std::string segmentation_error;  // why segmenting failed (the run went on without it)
   std::vector<MpsPlane> planes;   // in order of selection
