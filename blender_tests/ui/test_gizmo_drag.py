@@ -14,69 +14,27 @@ events between them. Mouse positions are computed from the gizmo's own matrix pr
 check passed and 1 otherwise.
 """
 
-import argparse
-import json
 import math
 import os
 import sys
-import time
-import traceback
 
 import bpy
 from bpy_extras import view3d_utils
 from mathutils import Quaternion, Vector
 from mathutils.geometry import intersect_line_line
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import ui_harness  # noqa: E402
+from ui_harness import REPO, check, log  # noqa: E402
+
 WATCHDOG_S = 270.0
 DRAG_PIXELS = 110.0
 DRAG_STEPS = 8
 
-
-def parse_args():
-    argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
-    parser = argparse.ArgumentParser(prog="test_gizmo_drag.py")
-    parser.add_argument("--out", default=os.path.join(REPO, "test-output"))
-    parser.add_argument("--mesh", default=os.path.join(REPO, "data", "meshes", "cow.off"))
-    return parser.parse_args(argv)
-
-
-ARGS = parse_args()
-os.makedirs(ARGS.out, exist_ok=True)
-RESULT_PATH = os.path.join(ARGS.out, "ui_test_result.json")
-if os.path.exists(RESULT_PATH):
-    os.remove(RESULT_PATH)
-
-checks = []  # (name, passed, detail)
-_start = time.monotonic()
-
-
-def log(message):
-    print(f"[ui-test {time.monotonic() - _start:6.2f}s] {message}", flush=True)
-
-
-def check(name, passed, detail=""):
-    checks.append((name, bool(passed), str(detail)))
-    log(f"{'PASS' if passed else 'FAIL'} {name}: {detail}")
-    return bool(passed)
-
-
-def finish(error=None):
-    passed = error is None and bool(checks) and all(ok for _n, ok, _d in checks)
-    result = {
-        "passed": passed,
-        "error": error,
-        "checks": [{"name": n, "passed": ok, "detail": d} for n, ok, d in checks],
-        "blender": bpy.app.version_string,
-        "seconds": round(time.monotonic() - _start, 2),
-    }
-    with open(RESULT_PATH, "w") as f:
-        json.dump(result, f, indent=2)
-    log(f"result: {'PASSED' if passed else 'FAILED'}" + (f" ({error})" if error else ""))
-    sys.stdout.flush()
-    sys.stderr.flush()
-    os._exit(0 if passed else 1)  # sys.exit() does not leave Blender from a timer
+ARGS = ui_harness.parse_args(
+    "test_gizmo_drag.py",
+    lambda parser: parser.add_argument(
+        "--mesh", default=os.path.join(REPO, "data", "meshes", "cow.off")))
 
 
 # ------------------------------------------------------------------------------------------
@@ -437,25 +395,4 @@ def dial_drag(core, gizmos, section_name, source_name, index, turn_deg, ctrl, ex
     check_resliced(core, section, source, label)
 
 
-def run():
-    gen = test_steps()
-
-    def tick():
-        if time.monotonic() - _start > WATCHDOG_S:
-            finish(f"watchdog: the test took more than {WATCHDOG_S:.0f} s")
-        try:
-            delay = next(gen)
-        except StopIteration:
-            finish()
-            return None
-        except Exception:
-            traceback.print_exc()
-            finish(traceback.format_exc().strip().splitlines()[-1])
-            return None
-        return max(0.01, float(delay))
-
-    bpy.app.timers.register(tick, first_interval=0.5)
-
-
-bpy.context.preferences.view.show_splash = False
-run()
+ui_harness.run(test_steps, WATCHDOG_S)

@@ -12,71 +12,19 @@ Run by run_ui_tests.sh (Xvfb):
 Writes OUTDIR/ui_test_result.json and overlay_on.png / overlay_off.png.
 """
 
-import argparse
-import json
 import os
 import sys
-import time
-import traceback
 
 import bpy
 import numpy as np
 from mathutils import Quaternion, Vector
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import ui_harness  # noqa: E402
+from ui_harness import REPO, check, red_pixels, view  # noqa: E402
+
 WATCHDOG_S = 200.0
-
-argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
-parser = argparse.ArgumentParser(prog="test_physics_overlay.py")
-parser.add_argument("--out", default=os.path.join(REPO, "test-output"))
-ARGS = parser.parse_args(argv)
-os.makedirs(ARGS.out, exist_ok=True)
-RESULT_PATH = os.path.join(ARGS.out, "ui_test_result.json")
-if os.path.exists(RESULT_PATH):
-    os.remove(RESULT_PATH)
-checks = []
-_start = time.monotonic()
-
-
-def log(message):
-    print(f"[ui-test {time.monotonic() - _start:6.2f}s] {message}", flush=True)
-
-
-def check(name, passed, detail=""):
-    checks.append((name, bool(passed), str(detail)))
-    log(f"{'PASS' if passed else 'FAIL'} {name}: {detail}")
-
-
-def finish(error=None):
-    passed = error is None and bool(checks) and all(ok for _n, ok, _d in checks)
-    with open(RESULT_PATH, "w") as f:
-        json.dump({"passed": passed, "error": error,
-                   "checks": [{"name": n, "passed": ok, "detail": d} for n, ok, d in checks],
-                   "blender": bpy.app.version_string}, f, indent=2)
-    log(f"result: {'PASSED' if passed else 'FAILED'}" + (f" ({error})" if error else ""))
-    sys.stdout.flush()
-    os._exit(0 if passed else 1)
-
-
-def view():
-    window = bpy.context.window_manager.windows[0]
-    area = max((a for a in window.screen.areas if a.type == 'VIEW_3D'), key=lambda a: a.width * a.height)
-    region = next(r for r in area.regions if r.type == 'WINDOW')
-    return window, area, region
-
-
-def red_pixels(name):
-    window, area, region = view()
-    path = os.path.join(ARGS.out, name)
-    with bpy.context.temp_override(window=window, screen=window.screen, area=area, region=region):
-        bpy.ops.screen.screenshot(filepath=path)
-    image = bpy.data.images.load(path)
-    px = np.empty(image.size[0] * image.size[1] * 4, dtype=np.float32)
-    image.pixels.foreach_get(px)
-    px = px.reshape(-1, 4)
-    bpy.data.images.remove(image)
-    return int(np.count_nonzero((px[:, 0] > 0.8) & (px[:, 1] < 0.25) & (px[:, 2] < 0.25)))
+ARGS = ui_harness.parse_args("test_physics_overlay.py")
 
 
 def steps():
@@ -139,25 +87,4 @@ def steps():
     check("draw handler raised nothing", not errors, "; ".join(errors))
 
 
-def run():
-    gen = steps()
-
-    def tick():
-        if time.monotonic() - _start > WATCHDOG_S:
-            finish("watchdog")
-        try:
-            delay = next(gen)
-        except StopIteration:
-            finish()
-            return None
-        except Exception:
-            traceback.print_exc()
-            finish(traceback.format_exc().strip().splitlines()[-1])
-            return None
-        return max(0.01, float(delay))
-
-    bpy.app.timers.register(tick, first_interval=0.5)
-
-
-bpy.context.preferences.view.show_splash = False
-run()
+ui_harness.run(steps, WATCHDOG_S)
