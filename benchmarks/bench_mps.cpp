@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--segments")) o.features.segments = true;
     if (!std::strcmp(argv[i], "--no-symmetry")) o.features.symmetry_planes = false;
     if (!std::strcmp(argv[i], "--ridges")) o.features.ridges = true;
+    if (!std::strcmp(argv[i], "--cover-segments")) o.cover_segments = true;
     if (!std::strcmp(argv[i], "--threshold") && i + 1 < argc) o.selection.threshold = std::atof(argv[++i]);
   }
   o.features.global_axes = !no_axes;

@@ -96,6 +96,11 @@ def test_segments_switch(cow):
     assert facts["num_segments"] >= 2, facts["segmentation_error"]
     segment = [f for f in facts["features"] if f["type"] == "segment_pca"]
     assert segment and all(f["weight"] == 1.5 for f in segment)
+    # Cover Segments: even above every bin's weight, planes for the uncut segments.
+    bpy.ops.planar_sections.generate_minimal_sections(segments=True, cover_segments=True,
+                                                      threshold=100.0)
+    planes = mps_operator.last_run["mps"]["planes"]
+    assert planes and all(p["segment"] >= 0 for p in planes)
 
 
 def test_show_features_adds_helper_objects(cow):

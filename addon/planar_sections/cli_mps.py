@@ -40,6 +40,8 @@ def add_parser(commands, positive_float, positive_int, non_negative_float):
     parser.add_argument("--segments", action="store_true",
                         help="mps: also segment the model and use each segment's principal "
                              "planes or axis (slower)")
+    parser.add_argument("--cover-segments", action="store_true",
+                        help="mps with --segments: extra planes for segments no plane cuts")
     parser.add_argument("--ridges", action="store_true",
                         help="mps: also use ridge and valley curves (slower)")
     parser.add_argument("--no-refine", action="store_true",
@@ -178,7 +180,7 @@ def run(args, out):
         thickness = max(0.01 * extent, 1e-6)
     options = dict(thickness=thickness, refine=not args.no_refine,
                    global_axes=not args.no_global_axes, segments=args.segments,
-                   ridges=args.ridges)
+                   ridges=args.ridges, cover_segments=args.cover_segments)
     if args.planes is not None:
         options.update(mode='COUNT', count=args.planes)
     else:

@@ -51,7 +51,7 @@ def result_facts(result):
             normalized={"normal": p.normal.tolist(), "d": float(p.d)},
             bin={"theta_deg": float(p.theta) * 180.0 / 3.141592653589793,
                  "phi_deg": float(p.phi) * 180.0 / 3.141592653589793, "d": float(p.bin_d)},
-            bin_weight=float(p.bin_weight), refined=bool(p.refined),
+            bin_weight=float(p.bin_weight), refined=bool(p.refined), segment=int(p.segment),
             covered=[dict(feature=int(i), type=features[i]["type"], label=features[i]["label"],
                           coverage=float(c)) for i, c in p.covered]))
     counts = {}
@@ -156,6 +156,9 @@ class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.O
                            description="Segment the model (shape diameter function) and add each "
                                        "segment's principal planes or axis (3.3, 4.3.1); slower")
     weight_segment_pca: _weight("Segment Weight", "Weight of per-segment principal features")
+    cover_segments: BoolProperty(name="Cover Segments", default=False,
+                                 description="With Segments: extra planes for segments no chosen "
+                                             "plane cuts (4.5.2)")
     refine: BoolProperty(name="Refine", default=True,
                          description="Local search maximising each section's area (4.5.2)")
     show_features: BoolProperty(
@@ -183,6 +186,9 @@ class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.O
         col.prop(self, "symmetry_axes")
         col.prop(self, "ridges")
         col.prop(self, "segments")
+        sub = col.column()
+        sub.active = self.segments
+        sub.prop(self, "cover_segments")
         col = layout.column()
         for name in FEATURE_TYPES:
             col.prop(self, f"weight_{name}")
@@ -203,6 +209,7 @@ class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.O
                 global_axes=self.global_axes, global_pca=self.global_pca,
                 symmetry_planes=self.symmetry_planes, refine=self.refine,
                 segments=self.segments, symmetry_axes=self.symmetry_axes, ridges=self.ridges,
+                cover_segments=self.cover_segments,
                 weights={name: getattr(self, f"weight_{name}") for name in FEATURE_TYPES})
         except core.Error as exc:
             raise ValueError(f"Cannot choose sections for '{source.name}': {exc}") from None

@@ -379,7 +379,8 @@ void bind_mps(py::module_& m) {
         return out;
       })
       .def_readonly("area", &MpsPlane::area)
-      .def_readonly("refined", &MpsPlane::refined);
+      .def_readonly("refined", &MpsPlane::refined)
+      .def_readonly("segment", &MpsPlane::segment, "Uncut segment this extra plane is for (-1: none).");
   py::class_<MpsResult>(m, "MpsResult")
       .def_readonly("planes", &MpsResult::planes)
       .def_readonly("features", &MpsResult::features)
@@ -428,7 +429,7 @@ void bind_mps(py::module_& m) {
         [](const Mesh& mesh, double threshold, int target_planes, bool global_axes,
            bool global_pca, bool symmetry_planes, bool perpendicular_supports,
            bool symmetric_supports, bool refine, py::dict weights, double influence_radius,
-           int max_planes, bool segments, bool symmetry_axes, bool ridges) {
+           int max_planes, bool segments, bool symmetry_axes, bool ridges, bool cover_segments) {
           MpsOptions o;
           o.selection.threshold = threshold;
           o.selection.target_planes = target_planes;
@@ -441,6 +442,7 @@ void bind_mps(py::module_& m) {
           o.features.segments = segments;
           o.features.symmetry_axes = symmetry_axes;
           o.features.ridges = ridges;
+          o.cover_segments = cover_segments;
           o.refinement.enabled = refine;
           o.plane_space.influence_radius = influence_radius;
           for (const auto& [key, value] : weights) {
@@ -468,7 +470,7 @@ void bind_mps(py::module_& m) {
         py::arg("symmetric_supports") = true, py::arg("refine") = true,
         py::arg("weights") = py::dict(), py::arg("influence_radius") = 0.1,
         py::arg("max_planes") = 32, py::arg("segments") = false, py::arg("symmetry_axes") = true,
-        py::arg("ridges") = false,
+        py::arg("ridges") = false, py::arg("cover_segments") = false,
         "Automatic minimal planar sections (thesis Chapter 4): features, plane-space cover, "
         "refinement. target_planes > 0 overrides the threshold; segments=True adds the SDF "
         "segmentation's per-segment PCA features (slower).");

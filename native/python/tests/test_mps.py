@@ -160,3 +160,25 @@ def test_ridges_of_a_rounded_box(core):
     assert segments and all(f.form_name == "spindle" for f in segments)
     for f in segments:
         assert f.weight == pytest.approx(2.0 * np.linalg.norm(f.axis_end - f.axis_start))
+
+
+def test_cover_segments_only_adds_planes_for_uncut_segments(core):
+    v, t = icosphere(2, 0.5, (-0.8, 0.0, 0.0))
+    rod_v, rod_t = box(0.6, 0.05, 0.05)
+    vertices = np.ascontiguousarray(np.vstack([v, rod_v + [0.5, 0.0, 0.0]]))
+    triangles = np.ascontiguousarray(np.vstack([t, rod_t + len(v)]), dtype=np.int32)
+    mesh = core.Mesh(vertices, triangles)
+    base = core.generate_minimal_sections(mesh, segments=True, threshold=100.0)
+    more = core.generate_minimal_sections(mesh, segments=True, threshold=100.0, cover_segments=True)
+    assert base.planes == []  # nothing reaches the threshold
+    assert 1 <= len(more.planes) <= more.num_segments  # at most one extra plane per segment
+    assert all(p.segment >= 0 for p in more.planes)
+    assert len({p.segment for p in more.planes}) == len(more.planes)
+    # Each extra plane cuts the segment it was chosen for.
+    for p in more.planes:
+        faces = triangles[more.face_segment == p.segment]
+        h = (vertices[faces.ravel()] - more.center) * more.scale @ p.normal
+        assert h.min() - 0.03 <= p.d <= h.max() + 0.03  # refinement may move it by 0.02
+    # Off without segments.
+    plain = core.generate_minimal_sections(mesh, threshold=100.0, cover_segments=True)
+    assert plain.planes == []

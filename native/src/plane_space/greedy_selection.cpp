@@ -77,7 +77,45 @@ SelectionResult select_planes(const PlaneSpace& space, std::vector<Feature> feat
   const int limit = options.target_planes > 0 ? options.target_planes : options.max_planes;
   const double cos_max = std::cos(options.symmetric_support_max_angle_deg * M_PI / 180.0);
 
+  // Segment coverage (4.5.2 (ii)): per segment and bin direction, the range of n·v.
+  const int num_dirs = space.num_theta() * space.num_phi();
+  std::vector<std::vector<std::pair<float, float>>> extent;
+  auto plane_cuts = [&](std::size_t s, std::int32_t bin) {
+    const auto [lo, hi] = extent[s][bin / space.num_d()];
+    const double d = space.plane(bin).d;
+    return lo <= d && d <= hi;
+  };
+  auto cut_by_chosen = [&](std::size_t s) {
+    for (const SelectedPlane& p : result.planes) {
+      if (plane_cuts(s, p.bin)) return true;
+    }
+    return false;
+  };
+  const bool cover_segments = !options.cover_segments.empty() && options.target_planes == 0;
+  if (cover_segments) {
+    extent.resize(options.cover_segments.size());
+    for (std::size_t s = 0; s < options.cover_segments.size(); ++s) {
+      const Vertices& v = options.cover_segments[s];
+      extent[s].assign(num_dirs, {1.0f, -1.0f});  // empty range: never cut
+      if (v.rows() == 0) continue;
+      for (int k = 0; k < num_dirs; ++k) {
+        const Eigen::Vector3d n = space.plane(k * space.num_d()).normal;
+        const Eigen::VectorXd h = v * n;
+        extent[s][k] = {static_cast<float>(h.minCoeff()), static_cast<float>(h.maxCoeff())};
+      }
+    }
+  }
+
+  for (int phase = 0; phase < (cover_segments ? 2 : 1); ++phase) {
   while (static_cast<int>(result.planes.size()) < limit) {
+    // Phase 1: only bins cutting a segment not cut yet.
+    std::vector<std::size_t> uncut;
+    if (phase == 1) {
+      for (std::size_t s = 0; s < options.cover_segments.size(); ++s) {
+        if (!cut_by_chosen(s)) uncut.push_back(s);
+      }
+      if (uncut.empty()) break;
+    }
     // The heaviest bin; ties to the smaller d, then the lower index.
     std::int32_t best = -1;
     double best_w = -1e300;
@@ -86,13 +124,29 @@ SelectionResult select_planes(const PlaneSpace& space, std::vector<Feature> feat
       const double w = weights[b];
       if (w < best_w - options.tie_tolerance) continue;
       const int d = b % space.num_d();
-      if (w > best_w + options.tie_tolerance || d < best_d) best = b, best_w = w, best_d = d;
+      if (!(w > best_w + options.tie_tolerance || d < best_d)) continue;
+      if (phase == 1) {
+        bool eligible = false;
+        for (std::size_t s : uncut) eligible |= plane_cuts(s, b);
+        if (!eligible) continue;
+      }
+      best = b, best_w = w, best_d = d;
     }
     if (best < 0) break;
-    if (options.target_planes > 0 ? best_w <= options.tie_tolerance : best_w < options.threshold) {
+    if (phase == 1 ? best_w <= options.tie_tolerance
+                   : (options.target_planes > 0 ? best_w <= options.tie_tolerance
+                                                : best_w < options.threshold)) {
       break;
     }
     SelectedPlane chosen;
+    if (phase == 1) {
+      for (std::size_t s : uncut) {
+        if (plane_cuts(s, best)) {
+          chosen.segment = static_cast<int>(s);
+          break;
+        }
+      }
+    }
     chosen.bin = best;
     chosen.coordinates = space.coordinates(best);
     chosen.plane = space.plane(best);
@@ -159,6 +213,7 @@ SelectionResult select_planes(const PlaneSpace& space, std::vector<Feature> feat
       }
     }
     result.planes.push_back(std::move(chosen));
+  }
   }
   result.features = std::move(features);
   return result;

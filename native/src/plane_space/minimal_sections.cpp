@@ -32,6 +32,26 @@ MpsResult generate_minimal_sections(const Mesh& mesh, const MpsOptions& options)
   SelectionOptions sel = options.selection;
   sel.perpendicular_support_weight = options.features.weights.perpendicular_support;
   sel.symmetric_support_weight = options.features.weights.symmetric_support;
+  if (options.cover_segments && options.features.segments) {
+    double total = 0.0;
+    for (double a : result.segmentation.segment_area) total += a;
+    for (int s = 0; s < result.segmentation.num_segments; ++s) {
+      if (!(result.segmentation.segment_area[s] >
+            options.features.segmentation.min_area_fraction * total)) {
+        continue;
+      }
+      std::vector<std::int32_t> ids;
+      for (std::size_t t = 0; t < result.segmentation.face_segment.size(); ++t) {
+        if (result.segmentation.face_segment[t] != s) continue;
+        for (int k = 0; k < 3; ++k) ids.push_back(unit.triangles(static_cast<Eigen::Index>(t), k));
+      }
+      std::sort(ids.begin(), ids.end());
+      ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+      Vertices v(static_cast<Eigen::Index>(ids.size()), 3);
+      for (std::size_t i = 0; i < ids.size(); ++i) v.row(i) = unit.vertices.row(ids[i]);
+      sel.cover_segments.push_back(std::move(v));
+    }
+  }
   t0 = std::chrono::steady_clock::now();
   SelectionResult selection = select_planes(space, std::move(set.features), sel);
   result.timings.select_s = seconds_since(t0);  // includes populating the bins
@@ -52,6 +72,7 @@ MpsResult generate_minimal_sections(const Mesh& mesh, const MpsOptions& options)
     p.bin = s.coordinates;
     p.bin_weight = s.weight;
     p.covered = std::move(s.covered);
+    p.segment = s.segment;
     // Stay at least as good an explanation as the bin: Σ w c over the covered features.
     const auto explained = [&](const SpacePlane& plane) {
       double sum = 0.0;

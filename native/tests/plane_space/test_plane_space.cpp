@@ -181,5 +181,29 @@ TEST(GreedySelection, PlaneAtAnAngleToASymmetryPlaneGetsItsMirror) {
   for (const SelectedPlane& p : q.planes) EXPECT_TRUE(p.supports_added.empty());
 }
 
+TEST(GreedySelection, SegmentCoverageAddsAPlaneForAnUncutSegment) {
+  const PlaneSpace s;
+  std::vector<Feature> f;
+  f.push_back(capsule_feature(FeatureType::GlobalAxis, Eigen::Vector3d::UnitX(), -0.5, 0.5, 1, "X"));
+  f.push_back(point_feature(FeatureType::SegmentPca, at(90, 0, 0.3), 0.5, "weak plane y = 0.3"));
+  Vertices a(2, 3), b(2, 3);
+  a << -0.1, 0, 0, 0.1, 0, 0;        // cut by x = 0
+  b << 0.3, 0.25, 0, 0.4, 0.35, 0;   // not cut by x = 0, cut by y = 0.3
+  SelectionOptions o;
+  ASSERT_EQ(select_planes(s, f, o).planes.size(), 1u);
+  o.cover_segments = {a, b};
+  const SelectionResult r = select_planes(s, f, o);
+  ASSERT_EQ(r.planes.size(), 2u);
+  EXPECT_EQ(r.planes[0].segment, -1);
+  EXPECT_EQ(r.planes[1].segment, 1);
+  EXPECT_NEAR(r.planes[0].plane.d, 0.0, 1e-12);
+  EXPECT_NEAR(std::abs(r.planes[1].plane.normal.y()), 1.0, 1e-12);
+  EXPECT_NEAR(r.planes[1].plane.d, 0.3, 1e-12);
+  EXPECT_NEAR(r.planes[1].weight, 0.5, 1e-6);
+  // Nothing left to cut: no extra plane.
+  o.cover_segments = {a};
+  EXPECT_EQ(select_planes(s, f, o).planes.size(), 1u);
+}
+
 }  // namespace
 }  // namespace planar_sections

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "planar_sections/features/feature.hpp"
+#include "planar_sections/mesh/mesh.hpp"
 #include "planar_sections/plane_space/plane_space.hpp"
 
 namespace planar_sections {
@@ -30,6 +31,11 @@ struct SelectionOptions {
   /// Bins whose weights differ by less than this are tied; ties go to the smaller d (closer to
   /// the model's centre), then to the lower bin index. Default 1e-9.
   double tie_tolerance = 1e-9;
+  /// Segment coverage (4.5.2 (ii)): when the threshold stops the selection, go on with the
+  /// heaviest bins (any weight left) whose planes cut a segment that no chosen plane cuts yet,
+  /// until every segment is cut or no such bin has weight. One vertex set per segment
+  /// (normalised coordinates); empty: off. Ignored with target_planes.
+  std::vector<Vertices> cover_segments;
 };
 
 struct CoveredFeature {
@@ -44,6 +50,7 @@ struct SelectedPlane {
   double weight = 0.0;                // w_b when chosen
   std::vector<CoveredFeature> covered;
   std::vector<int> supports_added;    // indices of features this choice added
+  int segment = -1;                   // an extra plane for this uncut segment (4.5.2 (ii))
 };
 
 struct SelectionResult {

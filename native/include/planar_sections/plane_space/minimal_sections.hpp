@@ -20,6 +20,9 @@ struct MpsOptions {
   /// Support weights are taken from features.weights (perpendicular_support, symmetric_support).
   SelectionOptions selection;
   RefinementOptions refinement;
+  /// Extra planes for segments no chosen plane cuts (4.5.2 (ii)); needs features.segments.
+  /// Default false.
+  bool cover_segments = false;
 };
 
 struct MpsPlane {
@@ -30,6 +33,7 @@ struct MpsPlane {
   std::vector<CoveredFeature> covered;
   double area = 0.0;                 // normalised section area after refinement
   bool refined = false;              // the refinement moved the plane
+  int segment = -1;                  // an extra plane for this uncut segment (4.5.2 (ii))
 };
 
 struct MpsTimings {
