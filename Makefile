@@ -30,7 +30,7 @@ build: deps $(BUILD)/CMakeCache.txt
 
 demo: build
 	bin/planar-sections slice data/models/elephant.off --up Y --style xyz --count 4 --thickness 0.02 --out $(OUT)/demo
-	bin/planar-sections generate data/models/elephant.off --style mps --preview --out $(OUT)/demo-mps
+	bin/planar-sections generate data/models/elephant.off --up Y --style mps --preview --out $(OUT)/demo-mps
 	@echo "demo: outputs in $(OUT)/demo (sections.blend, report.json) and $(OUT)/demo-mps (minimal sections: also plane_space.png, preview.png)"
 
 test: build meshes

@@ -54,6 +54,9 @@ def add_parser(commands, positive_float, positive_int, non_negative_float):
     parser.add_argument("--out", required=True, metavar="DIR", help="output folder (created)")
     parser.add_argument("--object", metavar="NAME",
                         help="the mesh object in a .blend (optional if it has one mesh)")
+    parser.add_argument("--up", default="Z", choices=("X", "Y", "Z"),
+                        help="the mesh file's up axis, turned to Blender's Z (default Z; "
+                             "Y for Y-up files such as the CGAL meshes)")
     parser.add_argument("--verbose", action="store_true", default=argparse.SUPPRESS,
                         help=argparse.SUPPRESS)
     return parser
@@ -68,6 +71,8 @@ def _check(args):
                        f"(use {', '.join(MODEL_FORMATS)})", status=2)
     if args.object is not None and extension != ".blend":
         raise CliError("--object only applies to a .blend model", status=2)
+    if args.up != "Z" and extension == ".blend":
+        raise CliError("--up only applies to a mesh file", status=2)
     if args.style == "mps" and (args.count is not None or args.spacing is not None):
         raise CliError("--count and --spacing apply to the regular styles; use --threshold or "
                        "--planes with --style mps", status=2)
@@ -166,7 +171,7 @@ def run(args, out):
     if model.lower().endswith(".blend"):
         source = cli._load_blend(model, args.object)
     else:
-        source = cli._load_mesh_file(model)
+        source = cli._load_mesh_file(model, args.up)
     for obj in bpy.context.selected_objects:
         obj.select_set(False)
     source.select_set(True)
