@@ -108,12 +108,15 @@ def bench_drag(obj, steps=40):
     options.thickness = 0.005
     core_times, update_times = [], []
     x0 = section.location.x
-    for i in range(steps):
-        x = x0 + 0.1 * np.sin(i / steps * 2 * np.pi)
+    positions = [x0 + 0.1 * np.sin(i / steps * 2 * np.pi) for i in range(steps)]
+    # The core alone, then the whole Blender path (each in its own loop: the handler's planes
+    # come from float32 matrices, so mixing the two would defeat the slicer's per-normal index).
+    for x in positions:
         plane = core.Plane((x, 0.0, 0.0), (1.0, 0.0, 0.0))
         a = time.perf_counter()
         slicer.slice_one(plane, options)
         core_times.append(time.perf_counter() - a)
+    for x in positions:
         a = time.perf_counter()
         section.location.x = x
         bpy.context.view_layer.update()  # depsgraph -> live re-slice handler -> mesh written
