@@ -166,11 +166,4 @@ class PLANAR_SECTIONS_OT_check_assembly(bpy.types.Operator):
 classes = (PLANAR_SECTIONS_OT_check_assembly,)
 
 
-def register():
-    for cls in classes:
-        bpy.utils.register_class(cls)
-
-
-def unregister():
-    for cls in reversed(classes):
-        bpy.utils.unregister_class(cls)
+register, unregister = bpy.utils.register_classes_factory(classes)

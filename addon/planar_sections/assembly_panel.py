@@ -51,11 +51,4 @@ class PLANAR_SECTIONS_PT_assembly(bpy.types.Panel):
 classes = (PLANAR_SECTIONS_UL_problems, PLANAR_SECTIONS_PT_assembly)
 
 
-def register():
-    for cls in classes:
-        bpy.utils.register_class(cls)
-
-
-def unregister():
-    for cls in reversed(classes):
-        bpy.utils.unregister_class(cls)
+register, unregister = bpy.utils.register_classes_factory(classes)

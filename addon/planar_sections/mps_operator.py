@@ -286,11 +286,4 @@ class PLANAR_SECTIONS_PT_minimal_sections(bpy.types.Panel):
 classes = (PLANAR_SECTIONS_OT_generate_minimal_sections, PLANAR_SECTIONS_PT_minimal_sections)
 
 
-def register():
-    for cls in classes:
-        bpy.utils.register_class(cls)
-
-
-def unregister():
-    for cls in reversed(classes):
-        bpy.utils.unregister_class(cls)
+register, unregister = bpy.utils.register_classes_factory(classes)

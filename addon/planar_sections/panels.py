@@ -72,11 +72,4 @@ class PLANAR_SECTIONS_PT_section(bpy.types.Panel):
 classes = (PLANAR_SECTIONS_PT_main, PLANAR_SECTIONS_PT_section)
 
 
-def register():
-    for cls in classes:
-        bpy.utils.register_class(cls)
-
-
-def unregister():
-    for cls in reversed(classes):
-        bpy.utils.unregister_class(cls)
+register, unregister = bpy.utils.register_classes_factory(classes)

@@ -107,11 +107,4 @@ def draw_result(layout, scene):
 classes = (PLANAR_SECTIONS_PT_physics,)
 
 
-def register():
-    for cls in classes:
-        bpy.utils.register_class(cls)
-
-
-def unregister():
-    for cls in reversed(classes):
-        bpy.utils.unregister_class(cls)
+register, unregister = bpy.utils.register_classes_factory(classes)

@@ -139,11 +139,4 @@ class PLANAR_SECTIONS_OT_add_weight(bpy.types.Operator):
 classes = (PLANAR_SECTIONS_OT_add_weight,)
 
 
-def register():
-    for cls in classes:
-        bpy.utils.register_class(cls)
-
-
-def unregister():
-    for cls in reversed(classes):
-        bpy.utils.unregister_class(cls)
+register, unregister = bpy.utils.register_classes_factory(classes)
