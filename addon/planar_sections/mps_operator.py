@@ -15,7 +15,8 @@ import numpy as np
 from bpy.props import BoolProperty, EnumProperty, FloatProperty, IntProperty
 
 from . import native_module, section_objects, slicer_cache
-from .operators import _SectionOperator, _poll_source, _select_only, source_object
+from .operators import (_SectionOperator, _poll_source, _select_only, _thickness_property,
+                        source_object)
 
 MPS_KEY = "ps_mps"
 FEATURE_TYPES = ("global_axis", "global_pca", "symmetry_plane", "perpendicular_support",
@@ -165,10 +166,7 @@ class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.O
         name="Show Features", default=False,
         description="Add the features (planes and axes) as wire helper objects in the "
                     "collection 'Features: <model>'")
-    thickness: FloatProperty(
-        name="Thickness", default=0.01, min=1e-6, soft_min=1e-4, soft_max=0.1,
-        unit='LENGTH', subtype='DISTANCE', precision=4,
-        description="Material thickness (scene units)")
+    thickness: _thickness_property()
 
     @classmethod
     def poll(cls, context):
