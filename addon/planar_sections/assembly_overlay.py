@@ -7,8 +7,7 @@ hull of the ground contacts on the ground plane (green when it stands, red when 
 centre of mass, a plumb line from it to the ground and a cross where it meets the ground.
 
 ``overlay_geometry`` computes the lines without the gpu module (so headless tests can check
-it); ``_draw`` batches them with the built-in polyline shader: the unprefixed names of Blender
-4.x ('POLYLINE_UNIFORM_COLOR', 'UNIFORM_COLOR'), else the '3D_' names of 3.x. No bgl.
+it); ``_draw`` batches them with a built-in line shader (gpu_lines.py). No bgl.
 """
 
 import bpy
@@ -23,7 +22,6 @@ GREEN = (0.1, 0.85, 0.2, 1.0)
 WHITE = (1.0, 1.0, 1.0, 1.0)
 
 _handle = None
-_shaders = {}
 
 
 def outline_segments(obj):
@@ -83,20 +81,6 @@ def overlay_geometry(scene):
     return [(colour, segs) for colour, segs in layers.items() if segs]
 
 
-def _shader(names):
-    import gpu
-
-    key = names[0]
-    if key not in _shaders:
-        for name in names:
-            try:
-                _shaders[key] = gpu.shader.from_builtin(name)
-                break
-            except (ValueError, TypeError):
-                continue
-    return _shaders.get(key)
-
-
 def _draw():
     context = bpy.context
     if context.scene is None:
@@ -107,22 +91,19 @@ def _draw():
     import gpu
     from gpu_extras.batch import batch_for_shader
 
-    polyline = _shader(("POLYLINE_UNIFORM_COLOR", "3D_POLYLINE_UNIFORM_COLOR"))
-    flat = polyline or _shader(("UNIFORM_COLOR", "3D_UNIFORM_COLOR"))
-    if flat is None:
+    from . import gpu_lines
+
+    shader, polyline = gpu_lines.line_shader("UNIFORM_COLOR")
+    if shader is None:
         return
     gpu.state.blend_set('ALPHA')
     gpu.state.depth_test_set('NONE')
-    region = context.region
     for colour, segments in layers:
         coords = [tuple(p) for segment in segments for p in segment]
-        batch = batch_for_shader(flat, 'LINES', {"pos": coords})
-        flat.bind()
-        if polyline is not None:
-            flat.uniform_float("viewportSize", (region.width, region.height))
-            flat.uniform_float("lineWidth", 3.0)
-        flat.uniform_float("color", colour)
-        batch.draw(flat)
+        batch = batch_for_shader(shader, 'LINES', {"pos": coords})
+        gpu_lines.bind(shader, polyline, context.region)
+        shader.uniform_float("color", colour)
+        batch.draw(shader)
     gpu.state.blend_set('NONE')
 
 
@@ -137,4 +118,3 @@ def unregister():
     if _handle is not None:
         bpy.types.SpaceView3D.draw_handler_remove(_handle, 'WINDOW')
         _handle = None
-    _shaders.clear()

@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The stress overlay: the stressed cross-sections of the last simulation drawn in the 3D view
 as coloured lines, blue at 1/5 of the limit through green, yellow and orange to red at the
-limit (thesis 5.4, Figure 5.24). gpu module only (no bgl); built-in shader names differ between
-Blender 3.x ('3D_…') and 4.x (unprefixed), so both are tried."""
+limit (thesis 5.4, Figure 5.24). gpu module only (no bgl), with a built-in line shader
+(gpu_lines.py)."""
 
 import bpy
 import numpy as np
@@ -28,18 +28,6 @@ def line_arrays(result, lift=1.05):
     return positions, colours
 
 
-def _shader():
-    import gpu
-
-    for name, polyline in (("POLYLINE_SMOOTH_COLOR", True), ("3D_POLYLINE_SMOOTH_COLOR", True),
-                           ("SMOOTH_COLOR", False), ("3D_SMOOTH_COLOR", False)):
-        try:
-            return gpu.shader.from_builtin(name), polyline
-        except (ValueError, SystemError, TypeError):
-            continue
-    raise RuntimeError("no built-in smooth-colour shader")
-
-
 def _draw():
     context = bpy.context
     scene = context.scene
@@ -52,9 +40,13 @@ def _draw():
     import gpu
     from gpu_extras.batch import batch_for_shader
 
+    from . import gpu_lines
+
     cached = _batches.get(scene.name_full)
     if cached is None or cached[0] != result.serial:
-        shader, polyline = _shader()
+        shader, polyline = gpu_lines.line_shader("SMOOTH_COLOR")
+        if shader is None:
+            return
         positions, colours = line_arrays(result)
         batch = batch_for_shader(shader, 'LINES', {"pos": positions, "color": colours})
         cached = (result.serial, shader, batch, polyline)
@@ -62,13 +54,7 @@ def _draw():
     _, shader, batch, polyline = cached
     gpu.state.blend_set('ALPHA')
     gpu.state.depth_test_set('LESS_EQUAL')
-    shader.bind()
-    if polyline:
-        region = context.region
-        shader.uniform_float("viewportSize", (region.width, region.height))
-        shader.uniform_float("lineWidth", 3.0)
-    else:
-        gpu.state.line_width_set(3.0)
+    gpu_lines.bind(shader, polyline, context.region)
     batch.draw(shader)
     gpu.state.depth_test_set('NONE')
     gpu.state.blend_set('NONE')
