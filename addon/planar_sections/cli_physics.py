@@ -16,6 +16,8 @@ import math
 import os
 import time
 
+from .cli_args import number
+
 MATERIAL_CHOICES = ("acrylic", "birch_plywood", "mdf", "cardboard")
 RENDER_NAME = "stress.png"
 COLOR_BINS = 16
@@ -38,16 +40,6 @@ def _load(text):
     return parts[0], point, mass
 
 
-def _safety_factor(text):
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: '{text}'") from None
-    if not math.isfinite(value) or value < 1.0:
-        raise argparse.ArgumentTypeError(f"must be at least 1, got '{text}'")
-    return value
-
-
 def add_parser(commands, positive_float, non_negative_float):
     parser = commands.add_parser(
         "physics", help="simulate a section model under gravity and loads (stress, stability)",
@@ -58,7 +50,7 @@ def add_parser(commands, positive_float, non_negative_float):
                         help="a weight of KG kg on section SECTION at x,y,z (scene units); repeatable")
     parser.add_argument("--material", choices=MATERIAL_CHOICES, default="acrylic",
                         help="sheet material preset (default acrylic)")
-    parser.add_argument("--safety-factor", type=_safety_factor, default=1.0, metavar="F",
+    parser.add_argument("--safety-factor", type=number(float, lambda v: v >= 1.0, "at least 1"), default=1.0, metavar="F",
                         help="the limit stress is divided by this (default 1)")
     parser.add_argument("--ground-tolerance", type=non_negative_float, default=1.0, metavar="MM",
                         help="outline points this close to the lowest point touch the ground (mm, default 1)")
