@@ -16,38 +16,25 @@ import os
 import sys
 
 import bpy
-import numpy as np
 from mathutils import Quaternion, Vector
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import ui_harness  # noqa: E402
-from ui_harness import REPO, check, red_pixels, view  # noqa: E402
+from ui_harness import check, red_pixels, view  # noqa: E402
 
 WATCHDOG_S = 200.0
 ARGS = ui_harness.parse_args("test_assembly_overlay.py")
 
 
 def steps():
-    sys.path.insert(0, os.path.join(REPO, "addon"))
-    import planar_sections
-    planar_sections.register()
-    from planar_sections import assembly_overlay, native_module, section_objects
+    ui_harness.rectangular_plates((
+        ("Wall X", (0, 0, 0), (1, 0, 0), (0, 1, 0), (-0.1, 0, 0.1, 0.2)),
+        ("Wall Y", (0, 0, 0), (0, 1, 0), (-1, 0, 0), (-0.1, 0, 0.1, 0.2)),
+        ("Far Plate", (2, 0, 0.05), (0, 0, 1), (1, 0, 0), (-0.08, -0.08, 0.08, 0.08)),
+    ), 0.003)
+    from planar_sections import assembly_overlay
 
-    core = native_module.core
-    for obj in list(bpy.data.objects):  # the factory cube, light and camera
-        bpy.data.objects.remove(obj)
     scene = bpy.context.scene
-    options = core.SectionOptions()
-    options.thickness = 0.003
-    rect = lambda x0, y0, x1, y1: np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]], float)
-    for name, o, n, x, ring in (
-            ("Wall X", (0, 0, 0), (1, 0, 0), (0, 1, 0), rect(-0.1, 0, 0.1, 0.2)),
-            ("Wall Y", (0, 0, 0), (0, 1, 0), (-1, 0, 0), rect(-0.1, 0, 0.1, 0.2)),
-            ("Far Plate", (2, 0, 0.05), (0, 0, 1), (1, 0, 0), rect(-0.08, -0.08, 0.08, 0.08))):
-        section = core.build_section(core.Plane(np.array(o, float), np.array(n, float), np.array(x, float)),
-                                     [ring], options)
-        section_objects.create(scene, None, section, 0.003, collection=scene.collection, name=name)
-    bpy.context.view_layer.update()
     window, area, region = view()
     with bpy.context.temp_override(window=window, screen=window.screen, area=area, region=region):
         bpy.ops.planar_sections.check_assembly('EXEC_DEFAULT', True)

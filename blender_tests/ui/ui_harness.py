@@ -113,3 +113,29 @@ def run(steps, watchdog_s):
 
     bpy.context.preferences.view.show_splash = False
     bpy.app.timers.register(tick, first_interval=0.5)
+
+
+def rectangle(x0, y0, x1, y1):
+    """A counter-clockwise rectangle (4, 2) in a plane's frame."""
+    return np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]], float)
+
+
+def rectangular_plates(plates, thickness):
+    """Registers the add-on from the source tree, empties the factory scene and adds one
+    rectangular section object per (name, origin, normal, x_axis, (x0, y0, x1, y1))."""
+    sys.path.insert(0, os.path.join(REPO, "addon"))
+    import planar_sections
+    planar_sections.register()
+    from planar_sections import native_module, section_objects
+
+    core = native_module.core
+    for obj in list(bpy.data.objects):  # the factory cube, light and camera
+        bpy.data.objects.remove(obj)
+    scene = bpy.context.scene
+    options = core.SectionOptions()
+    options.thickness = thickness
+    for name, origin, normal, x_axis, rect in plates:
+        plane = core.Plane(np.array(origin, float), np.array(normal, float), np.array(x_axis, float))
+        section = core.build_section(plane, [rectangle(*rect)], options)
+        section_objects.create(scene, None, section, thickness, collection=scene.collection, name=name)
+    bpy.context.view_layer.update()
