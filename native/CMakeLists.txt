@@ -45,6 +45,8 @@ add_library(planar_sections_core STATIC
   src/plane_space/greedy_selection.cpp
   src/plane_space/plane_refinement.cpp
   src/plane_space/minimal_sections.cpp
+  # scenes (issue 6, thesis Chapter 7)
+  src/scenes/scanimation.cpp
 )
 target_include_directories(planar_sections_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Clipper (Debian's libpolyclipping-dev) for polygon booleans and offsets: slits, kerf.
@@ -89,6 +91,8 @@ if(PS_BUILD_TESTS)
     tests/features/test_features.cpp
     tests/plane_space/test_plane_space.cpp
     tests/plane_space/test_minimal_sections.cpp
+    # scenes (issue 6)
+    tests/scenes/test_scanimation.cpp
   )
   target_link_libraries(planar_sections_tests PRIVATE planar_sections_core GTest::gtest GTest::gtest_main)
   target_compile_definitions(planar_sections_tests PRIVATE

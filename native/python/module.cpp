@@ -23,6 +23,7 @@
 #include "planar_sections/assembly/slits.hpp"
 // minimal sections (issue 3)
 #include "planar_sections/plane_space/minimal_sections.hpp"
+#include "planar_sections/scenes/scanimation.hpp"
 #include "planar_sections/assembly/stability.hpp"
 #include "planar_sections/sheets/nest_parts.hpp"
 // physics (issue 5)
@@ -684,6 +685,66 @@ void bind_physics(py::module_& m) {
 }  // namespace
 // ---- end physics ----------------------------------------------------------------------------
 
+// ---- Scanimation (issue 6: thesis 7.4) -----------------------------------------------------
+// docs/python-api.md "Scenes". Kept in one function.
+namespace {
+
+void bind_scanimation(py::module_& m) {
+  py::enum_<ScanimationArrangement>(m, "ScanimationArrangement")
+      .value("LINEAR", ScanimationArrangement::Linear)
+      .value("RADIAL", ScanimationArrangement::Radial);
+  py::class_<ScanimationOptions>(m, "ScanimationOptions")
+      .def(py::init<>())
+      .def_readwrite("frames", &ScanimationOptions::frames)
+      .def_readwrite("slices", &ScanimationOptions::slices)
+      .def_readwrite("arrangement", &ScanimationOptions::arrangement)
+      .def_readwrite("axis", &ScanimationOptions::axis)
+      .def_readwrite("radial_thickness", &ScanimationOptions::radial_thickness)
+      .def_property("center",
+          [](const ScanimationOptions& o) -> py::object {
+            return o.center ? py::object(vec_array(*o.center)) : py::object(py::none());
+          },
+          [](ScanimationOptions& o, py::object c) {
+            if (c.is_none()) o.center.reset(); else o.center = vec3(c, "center");
+          });
+  py::class_<ScanimationSlot>(m, "ScanimationSlot")
+      .def_readonly("index", &ScanimationSlot::index)
+      .def_readonly("frame", &ScanimationSlot::frame)
+      .def_readonly("slice", &ScanimationSlot::slice)
+      .def_readonly("position", &ScanimationSlot::position)
+      .def_readonly("plane", &ScanimationSlot::plane);
+  py::class_<ScanimationLayout>(m, "ScanimationLayout")
+      .def_readonly("options", &ScanimationLayout::options)
+      .def_readonly("slots", &ScanimationLayout::slots)
+      .def_readonly("thickness", &ScanimationLayout::thickness)
+      .def_readonly("axis_min", &ScanimationLayout::axis_min)
+      .def_readonly("axis_max", &ScanimationLayout::axis_max)
+      .def_readonly("slab_width", &ScanimationLayout::slab_width)
+      .def_readonly("angle_step", &ScanimationLayout::angle_step)
+      .def_readonly("hub_radius", &ScanimationLayout::hub_radius)
+      .def_readonly("radius", &ScanimationLayout::radius)
+      .def_property_readonly("center", [](const ScanimationLayout& l) { return vec_array(l.center); });
+  m.def("scanimation_layout",
+        [](const ScanimationOptions& o, py::object bmin, py::object bmax) {
+          Bounds b;
+          b.min = vec3(bmin, "bounds_min");
+          b.max = vec3(bmax, "bounds_max");
+          return scanimation_layout(o, b);
+        },
+        py::arg("options"), py::arg("bounds_min"), py::arg("bounds_max"),
+        "The n·m interleaved planes of a scanimation (thesis 7.4) over the frames' union bounds.");
+  m.def("scanimation_frame_sections",
+        [](const ScanimationLayout& layout, int frame, const Mesh& mesh, const SliceOptions& o) {
+          py::gil_scoped_release release;
+          return scanimation_frame_sections(layout, frame, mesh, o);
+        },
+        py::arg("layout"), py::arg("frame"), py::arg("mesh"), py::arg("options") = SliceOptions(),
+        "The m sections of one animation frame (its surface as a Mesh, world space), slot order.");
+}
+
+}  // namespace
+// ---- end scanimation ------------------------------------------------------------------------
+
 PYBIND11_MODULE(_core, m) {
   m.doc() = "Planar Sections core: plane-mesh slicing into planar sections (C++).";
   m.attr("__version__") = "0.1.0";
@@ -877,4 +938,5 @@ PYBIND11_MODULE(_core, m) {
   bind_assembly(m);  // issue 4: slits, assembly checks, region offsets
   bind_physics(m);   // issue 5: equilibrium and stress (thesis 5.4, Appendix A)
   bind_mps(m);       // issue 3: automatic minimal planar sections (thesis Chapter 4)
+  bind_scanimation(m);  // issue 6: scanimations (thesis 7.4)
 }
