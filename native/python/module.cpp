@@ -426,12 +426,22 @@ void bind_mps(py::module_& m) {
         std::copy(r.weight_map.begin(), r.weight_map.end(), a.mutable_data());
         return a;
       }, "(num_phi, num_theta) float32: max initial bin weight over d; row 0 is φ = −90°.");
+  py::class_<Progress, std::shared_ptr<Progress>>(m, "Progress",
+      "Progress of a long call (stage, fraction 0–1) and a request to stop it, for a call run "
+      "on another thread: cancel() makes it raise Error with code CANCELLED at its next safe point.")
+      .def(py::init<>())
+      .def("cancel", &Progress::cancel)
+      .def_property_readonly("cancelled", &Progress::cancelled)
+      .def_property_readonly("stage", &Progress::stage)
+      .def_property_readonly("fraction", &Progress::fraction);
   m.def("generate_minimal_sections",
         [](const Mesh& mesh, double threshold, int target_planes, bool global_axes,
            bool global_pca, bool symmetry_planes, bool perpendicular_supports,
            bool symmetric_supports, bool refine, py::dict weights, double influence_radius,
-           int max_planes, bool segments, bool symmetry_axes, bool ridges, bool cover_segments) {
+           int max_planes, bool segments, bool symmetry_axes, bool ridges, bool cover_segments,
+           std::shared_ptr<Progress> progress) {
           MpsOptions o;
+          o.progress = std::move(progress);
           o.selection.threshold = threshold;
           o.selection.target_planes = target_planes;
           o.selection.max_planes = max_planes;
@@ -472,9 +482,11 @@ void bind_mps(py::module_& m) {
         py::arg("weights") = py::dict(), py::arg("influence_radius") = 0.1,
         py::arg("max_planes") = 32, py::arg("segments") = false, py::arg("symmetry_axes") = true,
         py::arg("ridges") = false, py::arg("cover_segments") = false,
+        py::arg("progress") = nullptr,
         "Automatic minimal planar sections (thesis Chapter 4): features, plane-space cover, "
         "refinement. target_planes > 0 overrides the threshold; segments=True adds the SDF "
-        "segmentation's per-segment PCA features (slower).");
+        "segmentation's per-segment PCA features (slower). progress: a Progress the run "
+        "reports to and that can cancel it from another thread (Error, code CANCELLED).");
   m.def("plane_distance",
         [](py::object n1, double d1, py::object n2, double d2) {
           return plane_distance({vec3(n1, "n1").normalized(), d1}, {vec3(n2, "n2").normalized(), d2});
@@ -757,7 +769,8 @@ PYBIND11_MODULE(_core, m) {
       .value("INVALID_ARGUMENT", ErrorCode::InvalidArgument)
       .value("FILE_NOT_FOUND", ErrorCode::FileNotFound)
       .value("PARSE_ERROR", ErrorCode::ParseError)
-      .value("UNSUPPORTED_FORMAT", ErrorCode::UnsupportedFormat);
+      .value("UNSUPPORTED_FORMAT", ErrorCode::UnsupportedFormat)
+      .value("CANCELLED", ErrorCode::Cancelled);
 
   static py::exception<Error> error_type(m, "Error", PyExc_ValueError);
   py::register_exception_translator([](std::exception_ptr p) {

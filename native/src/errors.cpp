@@ -13,6 +13,7 @@ const char* error_code_name(ErrorCode code) {
     case ErrorCode::FileNotFound: return "FILE_NOT_FOUND";
     case ErrorCode::ParseError: return "PARSE_ERROR";
     case ErrorCode::UnsupportedFormat: return "UNSUPPORTED_FORMAT";
+    case ErrorCode::Cancelled: return "CANCELLED";
   }
   return "UNKNOWN";
 }

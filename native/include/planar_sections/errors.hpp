@@ -17,6 +17,7 @@ enum class ErrorCode {
   FileNotFound,       // a path that cannot be opened
   ParseError,         // a file that is not what its extension says
   UnsupportedFormat,  // an extension the readers do not know
+  Cancelled,          // a long call stopped on request (Progress::cancel)
 };
 
 /// Upper-case name of a code, as the Python layer exposes it ("EMPTY_MESH", ...).

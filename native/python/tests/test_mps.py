@@ -182,3 +182,37 @@ def test_cover_segments_only_adds_planes_for_uncut_segments(core):
     # Off without segments.
     plain = core.generate_minimal_sections(mesh, threshold=100.0, cover_segments=True)
     assert plain.planes == []
+
+
+def test_progress_and_cancel_from_another_thread(core):
+    import threading
+    import time
+
+    vertices, triangles = icosphere(level=6)  # 81,920 faces: the ridge fit takes a while
+    mesh = core.Mesh(vertices, triangles)
+    progress = core.Progress()
+    assert (progress.stage, progress.fraction, progress.cancelled) == ("starting", 0.0, False)
+    done = core.generate_minimal_sections(core.Mesh(*box(1.0, 0.6, 0.3)), progress=progress)
+    assert done.planes and progress.stage == "done" and progress.fraction == 1.0
+
+    progress = core.Progress()
+    outcome = {}
+
+    def work():
+        try:
+            outcome["result"] = core.generate_minimal_sections(mesh, ridges=True, progress=progress)
+        except core.Error as exc:
+            outcome["error"] = exc
+
+    thread = threading.Thread(target=work)
+    thread.start()  # the binding releases the GIL: this thread keeps running
+    while progress.stage in ("starting", "normalise"):
+        time.sleep(0.005)
+    time.sleep(0.1)
+    assert thread.is_alive() and progress.stage == "features"
+    progress.cancel()
+    cancelled_at = time.monotonic()
+    thread.join(10.0)
+    assert not thread.is_alive() and time.monotonic() - cancelled_at < 1.0
+    assert progress.cancelled and "result" not in outcome
+    assert outcome["error"].code == core.ErrorCode.CANCELLED

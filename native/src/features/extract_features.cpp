@@ -19,8 +19,20 @@ double FeatureWeights::of(FeatureType type) const {
   return 1.0;
 }
 
-FeatureSet extract_features(const Mesh& mesh, const FeatureOptions& options) {
+FeatureSet extract_features(const Mesh& mesh, const FeatureOptions& options,
+                            Progress* progress) {
   validate_mesh(mesh);
+  // Rough relative costs of the extractors switched on, for the progress fraction.
+  const double cost_pca = 0.05, cost_planes = options.symmetry_planes ? 0.4 : 0.0,
+               cost_axes = options.symmetry_axes ? 0.3 : 0.0, cost_ridges = options.ridges ? 1.0 : 0.0,
+               cost_segments = options.segments ? 3.0 : 0.0;
+  const double total_cost = cost_pca + cost_planes + cost_axes + cost_ridges + cost_segments;
+  double done_cost = 0.0;
+  const auto done = [&](double cost) {
+    done_cost += cost;
+    progress_update(progress, done_cost / total_cost);
+  };
+  progress_check(progress);
   FeatureSet set;
   set.axes = principal_axes(mesh, options.pca);
   if (options.global_axes) {
@@ -33,6 +45,7 @@ FeatureSet extract_features(const Mesh& mesh, const FeatureOptions& options) {
       set.features.push_back(std::move(f));
     }
   }
+  done(cost_pca);
   if (options.symmetry_planes) {
     set.symmetries = detect_reflective_symmetries(mesh, set.axes, options.symmetry);
     for (std::size_t i = 0; i < set.symmetries.size(); ++i) {
@@ -44,6 +57,7 @@ FeatureSet extract_features(const Mesh& mesh, const FeatureOptions& options) {
       set.features.push_back(std::move(f));
     }
   }
+  done(cost_planes);
   if (options.symmetry_axes) {
     set.symmetry_axes = detect_rotational_symmetries(mesh, set.axes, options.rotational_symmetry);
     for (std::size_t i = 0; i < set.symmetry_axes.size(); ++i) {
@@ -57,11 +71,13 @@ FeatureSet extract_features(const Mesh& mesh, const FeatureOptions& options) {
       set.features.push_back(std::move(f));
     }
   }
+  done(cost_axes);
   if (options.ridges) {
-    RidgeSet r = detect_ridges(mesh, options.ridge, options.weights.ridge);
+    RidgeSet r = detect_ridges(mesh, options.ridge, options.weights.ridge, progress);
     set.ridges = std::move(r.curves);
     for (Feature& f : r.features) set.features.push_back(std::move(f));
   }
+  done(cost_ridges);
   if (options.segments) {
     try {
       set.segmentation = segment_mesh(mesh, options.segmentation);
@@ -74,6 +90,7 @@ FeatureSet extract_features(const Mesh& mesh, const FeatureOptions& options) {
       set.segmentation_error = e.what();
     }
   }
+  done(cost_segments);
   return set;
 }
 

@@ -56,7 +56,8 @@ std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> split(
 
 }  // namespace
 
-RidgeSet detect_ridges(const Mesh& mesh, const RidgeOptions& options, double weight) {
+RidgeSet detect_ridges(const Mesh& mesh, const RidgeOptions& options, double weight,
+                       const Progress* progress) {
   validate_mesh(mesh);
   if (!(options.min_mean_curvature >= 0.0) || !(options.min_length >= 0.0) ||
       !(options.split_tolerance > 0.0) || options.min_neighbours < 10) {
@@ -94,7 +95,9 @@ RidgeSet detect_ridges(const Mesh& mesh, const RidgeOptions& options, double wei
   // Per-vertex jet fit (degree 3, Monge degree 3) over rings until min_neighbours points.
   Monge fitter;
   std::vector<K::Point_3> neighbourhood;
+  std::size_t fitted = 0;
   for (Vertex v : sm.vertices()) {
+    if (++fitted % 512 == 0) progress_check(progress);
     if (sm.is_isolated(v)) continue;
     std::set<Vertex> seen = {v};
     std::vector<Vertex> ring = {v};

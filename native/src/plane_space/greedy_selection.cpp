@@ -30,7 +30,7 @@ SpacePlane reflect(const SpacePlane& plane, const SpacePlane& mirror) {
 }  // namespace
 
 SelectionResult select_planes(const PlaneSpace& space, std::vector<Feature> features,
-                              const SelectionOptions& options) {
+                              const SelectionOptions& options, Progress* progress) {
   if (!std::isfinite(options.threshold) || options.target_planes < 0 || options.max_planes < 0) {
     throw Error(ErrorCode::InvalidArgument,
                 "selection: the threshold must be finite and the plane counts non-negative");
@@ -55,14 +55,19 @@ SelectionResult select_planes(const PlaneSpace& space, std::vector<Feature> feat
   {
     const unsigned workers = std::max(1u, std::min<unsigned>(std::thread::hardware_concurrency(),
                                                              static_cast<unsigned>(input.size())));
-    std::atomic<std::size_t> next{0};
+    std::atomic<std::size_t> next{0}, built{0};
     std::vector<std::thread> pool;
     for (unsigned w = 0; w < workers; ++w) {
-      pool.emplace_back([&] {
-        for (std::size_t i = next++; i < input.size(); i = next++) lists[i] = space.coverage(input[i]);
+      pool.emplace_back([&] {  // workers must not throw: they stop when cancelled
+        for (std::size_t i = next++; i < input.size(); i = next++) {
+          if (progress && progress->cancelled()) break;
+          lists[i] = space.coverage(input[i]);
+          if (progress) progress->set_fraction(0.9 * double(++built) / double(input.size()));
+        }
       });
     }
     for (std::thread& t : pool) t.join();
+    progress_update(progress, 0.9);
   }
   for (std::size_t i = 0; i < input.size(); ++i) {
     for (const BinCoverage& c : lists[i]) weights[c.bin] += input[i].weight * c.coverage;
@@ -108,6 +113,7 @@ SelectionResult select_planes(const PlaneSpace& space, std::vector<Feature> feat
 
   for (int phase = 0; phase < (cover_segments ? 2 : 1); ++phase) {
   while (static_cast<int>(result.planes.size()) < limit) {
+    progress_update(progress, 0.9 + 0.1 * double(result.planes.size()) / double(std::max(limit, 1)));
     // Phase 1: only bins cutting a segment not cut yet.
     std::vector<std::size_t> uncut;
     if (phase == 1) {

@@ -14,13 +14,18 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 MpsResult generate_minimal_sections(const Mesh& mesh, const MpsOptions& options) {
   const auto t_start = std::chrono::steady_clock::now();
+  Progress* progress = options.progress.get();
+  // Stage spans of the whole run: ridge spindles make populating the plane space the long part.
+  const double features_end = options.features.ridges ? 0.3 : 0.6;
+  if (progress) progress->begin_stage("normalise", 0.0, 0.02);
   MpsResult result;
   result.normalization = normalize_to_unit_cube(mesh);
   const Mesh& unit = result.normalization.mesh;
   const PlaneSpace space(options.plane_space);  // validates before the expensive stages
 
+  if (progress) progress->begin_stage("features", 0.02, features_end);
   auto t0 = std::chrono::steady_clock::now();
-  FeatureSet set = extract_features(unit, options.features);
+  FeatureSet set = extract_features(unit, options.features, progress);
   result.timings.features_s = seconds_since(t0);
   result.axes = set.axes;
   result.symmetries = set.symmetries;
@@ -52,8 +57,9 @@ MpsResult generate_minimal_sections(const Mesh& mesh, const MpsOptions& options)
       sel.cover_segments.push_back(std::move(v));
     }
   }
+  if (progress) progress->begin_stage("plane space", features_end, 0.95);
   t0 = std::chrono::steady_clock::now();
-  SelectionResult selection = select_planes(space, std::move(set.features), sel);
+  SelectionResult selection = select_planes(space, std::move(set.features), sel, progress);
   result.timings.select_s = seconds_since(t0);  // includes populating the bins
 
   // The (θ, φ) picture: maximum initial weight over d.
@@ -65,9 +71,11 @@ MpsResult generate_minimal_sections(const Mesh& mesh, const MpsOptions& options)
     cell = std::max(cell, selection.initial_weights[b]);
   }
 
+  if (progress) progress->begin_stage("refine", 0.95, 1.0);
   t0 = std::chrono::steady_clock::now();
   const Slicer slicer(unit);
   for (SelectedPlane& s : selection.planes) {
+    progress_update(progress, double(result.planes.size()) / double(selection.planes.size()));
     MpsPlane p;
     p.bin = s.coordinates;
     p.bin_weight = s.weight;
@@ -95,6 +103,7 @@ MpsResult generate_minimal_sections(const Mesh& mesh, const MpsOptions& options)
   result.timings.refine_s = seconds_since(t0);
   result.features = std::move(selection.features);
   result.timings.total_s = seconds_since(t_start);
+  if (progress) progress->finish();
   return result;
 }
 

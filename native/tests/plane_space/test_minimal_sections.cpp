@@ -4,10 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "../features/mps_shapes.hpp"
 #include "planar_sections/errors.hpp"
+#include "planar_sections/progress.hpp"
 #include "planar_sections/plane_space/minimal_sections.hpp"
 
 namespace planar_sections {
@@ -102,6 +106,81 @@ TEST(MinimalSections, MirroredModelHasItsSymmetryPlaneSelected) {
     }
   }
   EXPECT_TRUE(selected);
+}
+
+double seconds(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+TEST(MinimalSections, ProgressRisesToOneThroughTheStages) {
+  MpsOptions o;
+  o.progress = std::make_shared<Progress>();
+  std::vector<std::pair<std::string, double>> seen;
+  std::atomic<bool> running{true};
+  std::thread watcher([&] {
+    while (running) {
+      seen.emplace_back(o.progress->stage(), o.progress->fraction());
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+  });
+  const MpsResult r = generate_minimal_sections(box({1.0, 0.6, 0.3}), o);
+  running = false;
+  watcher.join();
+  EXPECT_FALSE(r.planes.empty());
+  EXPECT_EQ(o.progress->stage(), "done");
+  EXPECT_EQ(o.progress->fraction(), 1.0);
+  for (std::size_t i = 1; i < seen.size(); ++i) EXPECT_GE(seen[i].second, seen[i - 1].second);
+  // The same planes as without progress.
+  o.progress.reset();
+  const MpsResult plain = generate_minimal_sections(box({1.0, 0.6, 0.3}), o);
+  ASSERT_EQ(plain.planes.size(), r.planes.size());
+  for (std::size_t i = 0; i < r.planes.size(); ++i) {
+    EXPECT_LT(plane_distance(plain.planes[i].normalized, r.planes[i].normalized), 1e-12);
+  }
+}
+
+TEST(MinimalSections, CancelledRunStopsQuicklyWithCancelled) {
+  // Cancelled before it starts: nothing is computed.
+  MpsOptions o;
+  o.progress = std::make_shared<Progress>();
+  o.progress->cancel();
+  const Mesh sphere = icosphere(1.0, 6);  // 81,920 faces
+  auto t0 = std::chrono::steady_clock::now();
+  try {
+    generate_minimal_sections(sphere, o);
+    FAIL() << "a cancelled run returned";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::Cancelled);
+  }
+  EXPECT_LT(seconds(t0), 0.5);
+
+  // Cancelled from another thread in the middle of the ridge fit (a long stage).
+  o.progress = std::make_shared<Progress>();
+  o.features.ridges = true;
+  std::shared_ptr<Progress> progress = o.progress;
+  std::chrono::steady_clock::time_point cancelled_at{};
+  std::string stage_at_cancel;
+  std::thread canceller([&] {
+    while (progress->stage() != "features" && progress->stage() != "done") {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(150));
+    stage_at_cancel = progress->stage();
+    cancelled_at = std::chrono::steady_clock::now();
+    progress->cancel();
+  });
+  t0 = std::chrono::steady_clock::now();
+  bool threw = false;
+  try {
+    generate_minimal_sections(sphere, o);
+  } catch (const Error& e) {
+    threw = e.code() == ErrorCode::Cancelled;
+  }
+  const auto stopped_at = std::chrono::steady_clock::now();
+  canceller.join();
+  ASSERT_NE(stage_at_cancel, "done") << "the run ended before the cancel (too fast a machine)";
+  EXPECT_TRUE(threw);
+  EXPECT_LT(std::chrono::duration<double>(stopped_at - cancelled_at).count(), 0.5);
 }
 
 class CgalModel : public ::testing::TestWithParam<const char*> {};

@@ -10,6 +10,7 @@
 #include "planar_sections/features/ridges.hpp"
 #include "planar_sections/features/rotational_symmetry.hpp"
 #include "planar_sections/features/segmentation.hpp"
+#include "planar_sections/progress.hpp"
 
 namespace planar_sections {
 
@@ -55,7 +56,10 @@ struct FeatureSet {
   std::string segmentation_error;         // why segmenting failed (the run goes on without)
 };
 
-/// `mesh` must be normalised (normalize_to_unit_cube).
-FeatureSet extract_features(const Mesh& mesh, const FeatureOptions& options = {});
+/// `mesh` must be normalised (normalize_to_unit_cube). With `progress`, reports the fraction of
+/// the extractors done and stops between (and inside the ridge fit) when it is cancelled
+/// (Error(Cancelled)); the SDF segmentation itself cannot be interrupted.
+FeatureSet extract_features(const Mesh& mesh, const FeatureOptions& options = {},
+                            Progress* progress = nullptr);
 
 }  // namespace planar_sections

@@ -9,6 +9,7 @@
 
 #include "planar_sections/features/feature.hpp"
 #include "planar_sections/mesh/mesh.hpp"
+#include "planar_sections/progress.hpp"
 
 namespace planar_sections {
 
@@ -39,6 +40,7 @@ struct RidgeSet {
 
 /// `mesh` should be normalised. Throws Error(InvalidArgument) when the mesh is no polygon mesh
 /// CGAL can work on, or for impossible options.
-RidgeSet detect_ridges(const Mesh& mesh, const RidgeOptions& options, double weight);
+RidgeSet detect_ridges(const Mesh& mesh, const RidgeOptions& options, double weight,
+                       const Progress* progress = nullptr);
 
 }  // namespace planar_sections

@@ -10,6 +10,7 @@
 #include "planar_sections/features/feature.hpp"
 #include "planar_sections/mesh/mesh.hpp"
 #include "planar_sections/plane_space/plane_space.hpp"
+#include "planar_sections/progress.hpp"
 
 namespace planar_sections {
 
@@ -59,8 +60,10 @@ struct SelectionResult {
   std::vector<float> initial_weights;  // w_b of every bin before the first choice
 };
 
-/// Throws Error(InvalidArgument) for a negative target or a non-finite threshold.
+/// Throws Error(InvalidArgument) for a negative target or a non-finite threshold. With
+/// `progress`: the fraction of coverage lists built (90%) and planes chosen, and Error(Cancelled)
+/// soon after it is cancelled.
 SelectionResult select_planes(const PlaneSpace& space, std::vector<Feature> features,
-                              const SelectionOptions& options = {});
+                              const SelectionOptions& options = {}, Progress* progress = nullptr);
 
 }  // namespace planar_sections

@@ -4,6 +4,7 @@
 // explains itself: every plane carries its bin weight and the features it covers.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "planar_sections/features/extract_features.hpp"
@@ -23,6 +24,10 @@ struct MpsOptions {
   /// Extra planes for segments no chosen plane cuts (4.5.2 (ii)); needs features.segments.
   /// Default false.
   bool cover_segments = false;
+  /// Optional: the run reports its stage and fraction here and, once progress->cancel() is
+  /// called (from another thread), stops at the next safe point with Error(Cancelled) — between
+  /// extractors, every 512 vertices of the ridge fit, per coverage list, per chosen plane.
+  std::shared_ptr<Progress> progress;
 };
 
 struct MpsPlane {
