@@ -85,14 +85,10 @@ def _check(args):
 def write_weight_map(path, weight_map):
     """The plane-space picture as a greyscale PNG (Blender's image writer)."""
     import bpy
-    import numpy as np
+    from planar_sections.mps_operator import weight_map_rgba
 
-    rows, cols = weight_map.shape
-    peak = float(weight_map.max()) or 1.0
-    grey = np.clip(weight_map / peak, 0.0, 1.0).astype(np.float32)
-    rgba = np.empty((rows, cols, 4), dtype=np.float32)
-    rgba[..., 0] = rgba[..., 1] = rgba[..., 2] = grey
-    rgba[..., 3] = 1.0
+    rgba = weight_map_rgba(weight_map)
+    rows, cols = rgba.shape[:2]
     image = bpy.data.images.new("Plane space", cols, rows, alpha=False)
     try:
         image.pixels.foreach_set(rgba.ravel())  # row 0 is the bottom row: φ = −90°

@@ -6,9 +6,17 @@ section objects (section_objects.create), in the source's section collection.
 Each created object keeps its explanation in ``object["ps_mps"]``: the bin weight and the
 features the plane covers (type, label, coverage, weight, score). The last run's facts are in
 :data:`last_run` for the command line's report.
+
+Two ways to run: ``execute()`` (scripts, the command line, the redo panel) calls the core and
+builds the sections at once; ``invoke()`` (a click, F3) runs the core on a worker thread
+(:class:`MpsJob`, the GIL released by the binding) and goes modal: after a second the progress
+(stage and percentage) shows in the status bar and the cursor, Esc cancels the core run
+(``core.Progress.cancel``) and leaves the scene untouched. Both build with the same function.
 """
 
+import threading
 import time
+import traceback
 
 import bpy
 import numpy as np
@@ -73,16 +81,67 @@ def result_facts(result):
 
 
 FEATURE_KEY = "ps_feature"
+PLANE_SPACE_PREFIX = "Plane Space: "
+# A run shows its progress once it has taken this long (seconds).
+PROGRESS_AFTER_S = 1.0
+
+
+def plane_space_image_name(source):
+    return f"{PLANE_SPACE_PREFIX}{source.name}"
+
+
+def weight_map_rgba(weight_map):
+    """(rows, cols, 4) float32 greyscale of the (θ, φ) weight map: black 0, white the maximum."""
+    weight_map = np.asarray(weight_map, dtype=np.float32)
+    rows, cols = weight_map.shape
+    peak = float(weight_map.max()) if weight_map.size else 0.0
+    grey = np.clip(weight_map / (peak or 1.0), 0.0, 1.0)
+    rgba = np.empty((rows, cols, 4), dtype=np.float32)
+    rgba[..., 0] = rgba[..., 1] = rgba[..., 2] = grey
+    rgba[..., 3] = 1.0
+    return rgba
+
+
+def plane_space_image(source, weight_map):
+    """The image 'Plane Space: <model>' (θ 0–360° left to right, φ −90–90° bottom to top, one
+    pixel per (θ, φ) bin), made or replaced; packed so it is saved with the .blend."""
+    rgba = weight_map_rgba(weight_map)
+    rows, cols = rgba.shape[:2]
+    name = plane_space_image_name(source)
+    image = bpy.data.images.get(name)
+    if image is not None and tuple(image.size) != (cols, rows):
+        bpy.data.images.remove(image)
+        image = None
+    if image is None:
+        image = bpy.data.images.new(name, cols, rows, alpha=False)
+    image.pixels.foreach_set(rgba.ravel())  # row 0 is the bottom row: φ = −90°
+    image.update()
+    try:
+        image.pack()
+    except RuntimeError:  # packing needs pixels in memory; without it the image still shows
+        pass
+    image.preview_ensure()
+    return image
+
+
+def _palette(count):
+    """`count` distinct, saturated colours (golden-ratio hues)."""
+    import colorsys
+
+    return [(*colorsys.hsv_to_rgb((0.13 + 0.618034 * k) % 1.0, 0.65, 0.95), 1.0)
+            for k in range(count)]
 
 
 def features_collection_name(source):
     return f"Features: {source.name}"
 
 
-def show_features(scene, source, result):
+def show_features(scene, source, result, core_mesh=None):
     """The features as wire helper objects in the collection 'Features: <model>' (replaced on
     each run): planes (symmetry planes, capsules at the middle of their d range) as squares, axes
-    (spindles) as lines, in the model's world coordinates. Not rendered."""
+    (spindles) as lines, in the model's world coordinates; with ridges, the ridge and valley
+    curves as polylines (one object each); with segments and the core mesh `core_mesh` (world
+    space), a copy of the model coloured by segment. Not rendered."""
     name = features_collection_name(source)
     old = bpy.data.collections.get(name)
     if old is not None:
@@ -116,7 +175,138 @@ def show_features(scene, source, result):
                             "weight": float(f.weight), "score": float(f.score)}
         collection.objects.link(obj)
         created.append(obj)
+    created += _ridge_objects(collection, result, center, scale)
+    if core_mesh is not None and int(result.num_segments) > 0:
+        created.append(_segment_object(collection, source, result, core_mesh))
     return created
+
+
+def _ridge_objects(collection, result, center, scale):
+    """The kept ridge curves, and the valley curves, each as one wire mesh of edge chains."""
+    created = []
+    curves = result.ridges
+    for valley, kind in ((False, "ridge"), (True, "valley")):
+        chosen = [c for c in curves if bool(c["valley"]) == valley]
+        if not chosen:
+            continue
+        vertices, edges = [], []
+        for curve in chosen:
+            points = center + np.asarray(curve["points"], dtype=float) / scale
+            first = len(vertices)
+            vertices.extend(tuple(map(float, p)) for p in points)
+            edges.extend((first + k, first + k + 1) for k in range(len(points) - 1))
+        mesh = bpy.data.meshes.new(f"{kind.capitalize()} curves")
+        mesh.from_pydata(vertices, edges, [])
+        obj = bpy.data.objects.new(mesh.name, mesh)
+        obj.display_type = 'WIRE'
+        obj.hide_render = True
+        obj.show_in_front = True
+        obj.color = (0.9, 0.2, 0.1, 1.0) if not valley else (0.1, 0.4, 0.95, 1.0)
+        obj[FEATURE_KEY] = {"type": f"{kind}_curves", "form": "polyline",
+                            "label": f"{len(chosen)} {kind} curves",
+                            "count": len(chosen),
+                            "length": float(sum(c["length"] for c in chosen)),
+                            "weight": 0.0, "score": 0.0}
+        collection.objects.link(obj)
+        created.append(obj)
+    return created
+
+
+SEGMENT_ATTRIBUTE = "ps_segment"
+
+
+def _segment_object(collection, source, result, core_mesh):
+    """A copy of the model (the triangles the core segmented, world space) with one material per
+    segment (viewport colour and render), the face attribute 'ps_segment' (−1: none) and the
+    colour attribute 'ps_segment_color' (Solid shading > Attribute)."""
+    from . import mesh_transfer
+
+    face_segment = np.asarray(result.face_segment, dtype=np.int32)
+    mesh = mesh_transfer.mesh_from_arrays(f"Segments: {source.name}",
+                                          np.asarray(core_mesh.vertices),
+                                          np.asarray(core_mesh.triangles))
+    count = int(result.num_segments)
+    colours = _palette(count)
+    grey = (0.5, 0.5, 0.5, 1.0)
+    for k in range(count):
+        name = f"PS Segment {k}"
+        material = bpy.data.materials.get(name) or bpy.data.materials.new(name)
+        material.diffuse_color = colours[k]
+        mesh.materials.append(material)
+    none_name = "PS Segment none"
+    material = bpy.data.materials.get(none_name) or bpy.data.materials.new(none_name)
+    material.diffuse_color = grey
+    mesh.materials.append(material)
+    indices = np.where(face_segment >= 0, face_segment, count).astype(np.int32)
+    mesh.polygons.foreach_set("material_index", indices)
+    attribute = mesh.attributes.new(SEGMENT_ATTRIBUTE, 'INT', 'FACE')
+    attribute.data.foreach_set("value", face_segment)
+    table = np.array(colours + [grey], dtype=np.float32)
+    corner = np.repeat(table[indices], 3, axis=0)  # triangles: three corners per face
+    colour = mesh.attributes.new(f"{SEGMENT_ATTRIBUTE}_color", 'BYTE_COLOR', 'CORNER')
+    colour.data.foreach_set("color", corner.ravel())
+    mesh.update()
+    obj = bpy.data.objects.new(mesh.name, mesh)
+    obj.hide_render = True
+    obj[FEATURE_KEY] = {"type": "segments", "form": "mesh",
+                        "label": f"{count} segments", "count": count, "weight": 0.0, "score": 0.0}
+    collection.objects.link(obj)
+    return obj
+
+
+class MpsJob:
+    """One core run on a worker thread: the modal operator starts it, polls `done` and
+    `status()` from its timer, and `cancel()`s it on Esc. The binding releases the GIL, so
+    Blender stays responsive while the core works."""
+
+    def __init__(self, core, mesh, options):
+        self.core = core
+        self.progress = core.Progress()
+        self.result = None
+        self.error = None
+        self.seconds = 0.0
+        self._started = time.perf_counter()
+        self._thread = threading.Thread(target=self._work, args=(mesh, options), daemon=True,
+                                        name="planar-sections-mps")
+
+    def start(self):
+        self._started = time.perf_counter()
+        self._thread.start()
+        return self
+
+    def _work(self, mesh, options):
+        try:
+            self.result = self.core.generate_minimal_sections(mesh, progress=self.progress,
+                                                              **options)
+        except BaseException as exc:  # handed to the main thread
+            self.error = exc
+        self.seconds = time.perf_counter() - self._started
+
+    @property
+    def done(self):
+        return not self._thread.is_alive()
+
+    @property
+    def elapsed(self):
+        return time.perf_counter() - self._started
+
+    @property
+    def cancelled(self):
+        error = self.error
+        return error is not None and getattr(error, "code", None) == self.core.ErrorCode.CANCELLED
+
+    def status(self):
+        """(stage, fraction 0–1) of the core run."""
+        return self.progress.stage, float(self.progress.fraction)
+
+    def wait(self, timeout=None):
+        self._thread.join(timeout)
+        return self.done
+
+    def cancel(self, timeout=10.0):
+        """Ask the core to stop and wait for it (it stops within a fraction of a second)."""
+        self.progress.cancel()
+        return self.wait(timeout)
 
 
 class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.Operator):
@@ -164,8 +354,9 @@ class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.O
                          description="Local search maximising each section's area (4.5.2)")
     show_features: BoolProperty(
         name="Show Features", default=False,
-        description="Add the features (planes and axes) as wire helper objects in the "
-                    "collection 'Features: <model>'")
+        description="Add the features (planes and axes, ridge and valley curves, a copy of "
+                    "the model coloured by segment) as helper objects in the collection "
+                    "'Features: <model>'")
     thickness: _thickness_property()
 
     @classmethod
@@ -194,6 +385,16 @@ class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.O
         layout.prop(self, "show_features")
         layout.prop(self, "thickness")
 
+    def core_options(self):
+        """The keyword arguments of core.generate_minimal_sections for these settings."""
+        return dict(
+            threshold=self.threshold, target_planes=self.count if self.mode == 'COUNT' else 0,
+            global_axes=self.global_axes, global_pca=self.global_pca,
+            symmetry_planes=self.symmetry_planes, refine=self.refine,
+            segments=self.segments, symmetry_axes=self.symmetry_axes, ridges=self.ridges,
+            cover_segments=self.cover_segments,
+            weights={name: getattr(self, f"weight_{name}") for name in FEATURE_TYPES})
+
     def run(self, context):
         core = native_module.core
         last_run.clear()
@@ -201,17 +402,107 @@ class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.O
         slicer, mesh = slicer_cache.get(source, context.evaluated_depsgraph_get())
         started = time.perf_counter()
         try:
-            result = core.generate_minimal_sections(
-                mesh, threshold=self.threshold,
-                target_planes=self.count if self.mode == 'COUNT' else 0,
-                global_axes=self.global_axes, global_pca=self.global_pca,
-                symmetry_planes=self.symmetry_planes, refine=self.refine,
-                segments=self.segments, symmetry_axes=self.symmetry_axes, ridges=self.ridges,
-                cover_segments=self.cover_segments,
-                weights={name: getattr(self, f"weight_{name}") for name in FEATURE_TYPES})
+            result = core.generate_minimal_sections(mesh, **self.core_options())
         except core.Error as exc:
             raise ValueError(f"Cannot choose sections for '{source.name}': {exc}") from None
-        mps_s = time.perf_counter() - started
+        return self.build(context, source, slicer, mesh, result, time.perf_counter() - started)
+
+    # The modal path (a click in the panel, F3): the core on a worker thread.
+    def invoke(self, context, event):
+        if bpy.app.background or context.window is None:
+            return self.execute(context)
+        try:
+            self.start_job(context)
+        except (slicer_cache.SourceError, ValueError) as exc:
+            self.report({'ERROR'}, str(exc))
+            return {'CANCELLED'}
+        window_manager = context.window_manager
+        self._timer = window_manager.event_timer_add(0.1, window=context.window)
+        window_manager.modal_handler_add(self)
+        return {'RUNNING_MODAL'}
+
+    def start_job(self, context):
+        """Starts the core run of these settings on a worker thread (self._job)."""
+        source = source_object(context)
+        _slicer, mesh = slicer_cache.get(source, context.evaluated_depsgraph_get())
+        last_run.clear()
+        self._source_name = source.name
+        self._timer = None
+        self._showing = False
+        self._job = MpsJob(native_module.core, mesh, self.core_options()).start()
+        return self._job
+
+    def modal(self, context, event):
+        job = self._job
+        if event.type == 'ESC' and event.value == 'PRESS':
+            job.cancel()
+            self._end_modal(context)
+            self.report({'WARNING'}, "Generate Minimal Sections cancelled")
+            return {'CANCELLED'}
+        if event.type != 'TIMER':
+            return {'PASS_THROUGH'}  # navigate the view while the core works
+        if not job.done:
+            self._show_progress(context, job)
+            return {'PASS_THROUGH'}
+        self._end_modal(context)
+        return self.finish_job(context, job)
+
+    def finish_job(self, context, job):
+        """Builds the sections of a finished MpsJob (the modal path's end), with execute()'s
+        error handling: readable reports, {'CANCELLED'} and the scene untouched on failure."""
+        core = native_module.core
+        try:
+            if job.error is not None:
+                if job.cancelled:
+                    self.report({'WARNING'}, "Generate Minimal Sections cancelled")
+                    return {'CANCELLED'}
+                if isinstance(job.error, core.Error):
+                    raise ValueError(f"Cannot choose sections for '{self._source_name}': "
+                                     f"{job.error}")
+                raise job.error
+            source = bpy.data.objects.get(self._source_name)
+            if source is None:
+                raise ValueError(f"'{self._source_name}' was removed during the run")
+            slicer, mesh = slicer_cache.get(source, context.evaluated_depsgraph_get())
+            return self.build(context, source, slicer, mesh, job.result, job.seconds)
+        except (slicer_cache.SourceError, ValueError, TypeError) as exc:
+            self.report({'ERROR'}, str(exc))
+        except Exception as exc:  # a bug: keep the trace in the console for the report
+            traceback.print_exc()
+            self.report({'ERROR'}, f"Planar Sections failed: {exc}")
+        return {'CANCELLED'}
+
+    def _show_progress(self, context, job):
+        if job.elapsed < PROGRESS_AFTER_S:
+            return
+        stage, fraction = job.status()
+        window_manager = context.window_manager
+        if not self._showing:
+            window_manager.progress_begin(0, 100)
+            self._showing = True
+        window_manager.progress_update(int(round(100 * fraction)))
+        text = (f"Minimal sections: {stage} {100 * fraction:.0f}% "
+                f"({job.elapsed:.1f} s) \u2014 Esc to cancel")
+        if context.workspace is not None:
+            context.workspace.status_text_set(text)
+        if context.area is not None:
+            context.area.header_text_set(text)
+
+    def _end_modal(self, context):
+        window_manager = context.window_manager
+        if getattr(self, "_timer", None) is not None:
+            window_manager.event_timer_remove(self._timer)
+            self._timer = None
+        if self._showing:
+            window_manager.progress_end()
+            self._showing = False
+        if context.workspace is not None:
+            context.workspace.status_text_set(None)
+        if context.area is not None:
+            context.area.header_text_set(None)
+
+    def build(self, context, source, slicer, mesh, result, mps_s):
+        """The chosen planes as section objects (and the helpers, the plane-space image)."""
         if not result.planes:
             raise ValueError(f"No plane of '{source.name}' reaches the threshold "
                              f"{self.threshold:g}: lower it or choose a plane count")
@@ -249,10 +540,12 @@ class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.O
             window_manager.progress_end()
         if not created:
             raise ValueError(f"None of the {len(sections)} chosen planes cuts '{source.name}'")
-        helpers = show_features(context.scene, source, result) if self.show_features else []
+        helpers = show_features(context.scene, source, result, mesh) if self.show_features else []
+        image = plane_space_image(source, result.weight_map)
         _select_only(context, created)
         last_run.update(helpers=[o.name for o in helpers], source=source.name, objects=[o.name for o in created], sections=records,
                         mps=facts, weight_map=result.weight_map, mps_s=mps_s, slice_s=slice_s,
+                        plane_space_image=image.name,
                         build_scene_s=time.perf_counter() - started)
         self.report({'INFO'}, f"Added {len(created)} minimal sections of '{source.name}' "
                               f"({len(result.features)} features, {mps_s:.2f} s)")
@@ -279,6 +572,20 @@ class PLANAR_SECTIONS_PT_minimal_sections(bpy.types.Panel):
             layout.label(text=f"Plane {record['rank']}: bin weight {record['bin_weight']:.2f}")
             for part in str(record["covered"]).split(", "):
                 layout.label(text=part)
+        image = panel_plane_space_image(context)
+        if image is not None:
+            layout.label(text="Plane space (\u03b8 0\u2013360\u00b0, \u03c6 \u221290\u201390\u00b0):")
+            preview = image.preview_ensure() if hasattr(image, "preview_ensure") else image.preview
+            if preview is not None and preview.icon_id:
+                layout.template_icon(icon_value=preview.icon_id, scale=8.0)
+
+
+def panel_plane_space_image(context):
+    """The last run's plane-space image of the active object's source, if any."""
+    source = source_object(context)
+    if source is None:
+        return None
+    return bpy.data.images.get(plane_space_image_name(source))
 
 
 classes = (PLANAR_SECTIONS_OT_generate_minimal_sections, PLANAR_SECTIONS_PT_minimal_sections)
