@@ -32,6 +32,8 @@ FEATURE_TYPES = ("global_axis", "global_pca", "symmetry_plane", "perpendicular_s
 
 # What the last run did (read by the command line for its report).
 last_run = {}
+# The modal path's latest job and the progress text it last showed (for the UI tests).
+modal_state = {"job": None, "text": None}
 
 
 def _weight(name, description):
@@ -430,6 +432,7 @@ class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.O
         self._timer = None
         self._showing = False
         self._job = MpsJob(native_module.core, mesh, self.core_options()).start()
+        modal_state.update(job=self._job, text=None)
         return self._job
 
     def modal(self, context, event):
@@ -483,6 +486,7 @@ class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.O
         window_manager.progress_update(int(round(100 * fraction)))
         text = (f"Minimal sections: {stage} {100 * fraction:.0f}% "
                 f"({job.elapsed:.1f} s) \u2014 Esc to cancel")
+        modal_state["text"] = text
         if context.workspace is not None:
             context.workspace.status_text_set(text)
         if context.area is not None:
