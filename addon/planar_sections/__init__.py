@@ -29,6 +29,7 @@ _OPTIONAL_MODULE_NAMES = ("gizmos", "flatfab_import", "sheet_objects",
 _OPTIONAL_MODULE_NAMES += ("physics_addon",)
 # issue 3: Generate Minimal Sections (operator and its panel)
 _OPTIONAL_MODULE_NAMES += ("mps_operator",)
+_OPTIONAL_MODULE_NAMES += ("scanimation_operator",)  # issue 6: scanimations (thesis 7.4)
 
 _registered = []
 

@@ -59,14 +59,16 @@ _UP_TO_Z = {
 }
 
 
-def _load_mesh_file(path, up="Z"):
-    """A mesh object from a mesh file, turned so that the file's `up` axis becomes Z."""
+def _load_mesh_file(path, up="Z", reset=True):
+    """A mesh object from a mesh file, turned so that the file's `up` axis becomes Z; in an
+    empty scene unless ``reset`` is False (then added to the current one)."""
     import numpy as np
     import bpy
     from planar_sections import mesh_transfer, native_module
     from planar_sections.cli_args import CliError
 
-    bpy.ops.wm.read_factory_settings(use_empty=True)
+    if reset:
+        bpy.ops.wm.read_factory_settings(use_empty=True)
     core = _ensure_addon()
     try:
         mesh = core.read_mesh(path)
@@ -206,6 +208,15 @@ def _generate(args, out):
 
 
 COMMANDS["generate"] = _generate  # issue 3: automatic minimal sections
+
+
+def _scanimation(args, out):
+    from planar_sections import cli_scanimation
+
+    return cli_scanimation.run(args, out)
+
+
+COMMANDS["scanimation"] = _scanimation  # issue 6: scanimations (thesis 7.4)
 
 
 def main(argv):

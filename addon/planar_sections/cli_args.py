@@ -99,6 +99,8 @@ def build_parser():
     cli_physics.add_parser(commands, _positive_float, _non_negative_float)
     from . import cli_mps  # generate (issue 3): automatic minimal sections
     cli_mps.add_parser(commands, _positive_float, _positive_int, _non_negative_float)
+    from . import cli_scanimation  # scanimation (issue 6): interleaved animation sections
+    cli_scanimation.add_parser(commands, _positive_float, _positive_int, _non_negative_float)
     return parser
 
 
