@@ -132,6 +132,7 @@ def _plate(core, name, plane, rings, thickness, collection):
     obj = bpy.data.objects.new(name, mesh)
     obj.matrix_world = Matrix(np.asarray(plane.matrix()).tolist())
     obj[APPARATUS_KEY] = True
+    obj.visible_shadow = False  # light reaches the sections as if through a thin sheet
     collection.objects.link(obj)
     return obj
 
@@ -285,8 +286,8 @@ def _linear_apparatus(core, scene, collection, layout, name, low, high, slit_rat
     width, height = (x_hi - x_lo), (y_hi - y_lo)
     ortho_scale = 1.1 * max(width, height)
     # the grille covers the whole camera frame wherever it slides (by up to (n-1) slabs)
-    pad = ortho_scale
-    outer = _rectangle(x_lo - n * w - pad, x_hi + pad, y_lo - pad, y_hi + pad)
+    x_mid, y_mid, reach = 0.5 * (x_lo + x_hi), 0.5 * (y_lo + y_hi), 0.55 * ortho_scale
+    outer = _rectangle(x_mid - reach - n * w, x_mid + reach, y_mid - reach, y_mid + reach)
     half = 0.5 * slit_ratio * w
     slits = [_rectangle(x_lo + (p * n + 0.5) * w - half, x_lo + (p * n + 0.5) * w + half, y_lo, y_hi)
              for p in range(-1, m + 1)]
@@ -303,7 +304,8 @@ def _linear_apparatus(core, scene, collection, layout, name, low, high, slit_rat
                        - view * (gap + float(np.max(high - low))))
     up = np.array([0.0, 0.0, 1.0])  # the view is horizontal: Z stays up on screen
     camera = _camera(scene, collection, f"{name} Viewer", camera_location, view, up, ortho_scale)
-    light = _light(collection, f"{name} Light", (view + np.array([0.3, 0.2, -0.6])).tolist())
+    # from the viewer, a little above: no sideways shadows between neighbouring slabs
+    light = _light(collection, f"{name} Light", (view + np.array([0.0, 0.0, -0.3])).tolist())
     screen_w = abs(float(np.dot(np.asarray(plane.x_axis), _screen_right(view, up))))
     aspect = (width / height) if screen_w > 0.5 else (height / width)
     return dict(grille=grille, camera=camera, light=light, hub=None, turntable=None,
