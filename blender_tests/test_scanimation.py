@@ -126,6 +126,7 @@ def test_radial_angles_are_360_nj_plus_i_over_nm(rolling_ball):
         for record in obj["ps_contours"]:  # half-planes beyond the hub
             points = np.asarray(record["points"]).reshape(-1, 2)
             assert points[:, 0].min() >= layout.hub_radius - 1e-5
+    assert not any(o.planar_section.live for o in result["sections"])  # turned, not re-sliced
     # the turntable turns one step back per scene frame
     turntable = result["turntable"]
     scene.frame_set(3)

@@ -250,6 +250,8 @@ def build(context, name, meshes, source_frames, slices, arrangement='LINEAR', ax
                                          collection=sections_collection,
                                          name=f"{name} Scan {k:03d} f{i} s{j}")
             obj.pass_index = k + 1
+            obj.planar_section.live = False  # rigid pieces of one frame: turning them (the
+            # radial turntable) must not rebuild them on every frame
             obj[SCANIMATION_KEY] = {"index": k, "frame": i, "slice": j,
                                     "position": float(slots[k].position),
                                     "source_frame": str(source_frames[i])}
