@@ -200,7 +200,8 @@ def test_progress_and_cancel_from_another_thread(core):
 
     def work():
         try:
-            outcome["result"] = core.generate_minimal_sections(mesh, ridges=True, progress=progress)
+            outcome["result"] = core.generate_minimal_sections(
+                mesh, ridges=True, symmetry_planes=False, symmetry_axes=False, progress=progress)
         except core.Error as exc:
             outcome["error"] = exc
 

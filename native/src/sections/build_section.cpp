@@ -27,7 +27,11 @@ Section build_section(const Plane& plane, std::vector<Polygon2> rings,
       throw Error(ErrorCode::NonFinite, "a contour has a NaN or infinite point");
     }
     Polygon2 r = without_repeated_points(rings[i], tol);
-    if (r.rows() < 3 || std::abs(signed_area(r)) <= tol * tol) continue;
+    if (r.rows() < 3) continue;
+    // A ring with no area is a line (e.g. an open mesh cut along a crest, its chain closed back
+    // onto itself): below 1e-12 of its extent squared, rounding alone made the area.
+    const double extent2 = (r.colwise().maxCoeff() - r.colwise().minCoeff()).squaredNorm();
+    if (std::abs(signed_area(r)) <= std::max(tol * tol, 1e-12 * extent2)) continue;
     kept.push_back(std::move(r));
     kept_open.push_back(i < was_open.size() && was_open[i]);
   }

@@ -182,7 +182,9 @@ void rings_from_chains(std::vector<Chain>&& chains, bool close_open, std::vector
       }
       const Eigen::Vector2d t0 = end_direction(loop, true);
       if (pick < 0) {
-        hermite_bridge(loop, tail, t0, loop.front(), end_direction(loop, false), step);
+        // Copies: hermite_bridge appends to `loop`, which may move its points.
+        const Eigen::Vector2d head = loop.front(), t1 = end_direction(loop, false);
+        hermite_bridge(loop, tail, t0, head, t1, step);
         break;
       }
       auto& next = open[static_cast<size_t>(pick)].points;

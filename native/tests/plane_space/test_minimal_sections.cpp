@@ -154,9 +154,11 @@ TEST(MinimalSections, CancelledRunStopsQuicklyWithCancelled) {
   }
   EXPECT_LT(seconds(t0), 0.5);
 
-  // Cancelled from another thread in the middle of the ridge fit (a long stage).
+  // Cancelled from another thread in the middle of the ridge fit (a long stage; the symmetry
+  // detectors, which are polled only before and after, are off so that it starts at once).
   o.progress = std::make_shared<Progress>();
   o.features.ridges = true;
+  o.features.symmetry_planes = o.features.symmetry_axes = false;
   std::shared_ptr<Progress> progress = o.progress;
   std::chrono::steady_clock::time_point cancelled_at{};
   std::string stage_at_cancel;

@@ -166,6 +166,50 @@ TEST(Slicer, OpenMeshGivesAClosedAndFlaggedContour) {
   EXPECT_FALSE(slicer.slice(horizontal(0.5), options()).has_closed_chains);
 }
 
+// An open half-cylinder (radius 1 about X, z >= 0, x in [0, 3], no caps: like CGAL's
+// cylinder.off), cut through its crest by y = 0: one straight open chain along the top. Closing it
+// bridges its end back to its start along the same line, so the ring is degenerate (no area)
+// and dropped. The bridge used to read the chain's start through a reference into the vector it
+// was appending to: after the reallocation, freed memory gave a random extra point (area 0 in
+// one process, 0.76 or 2e8 in another; this test failed in about one run in three).
+TEST(Slicer, StraightOpenChainClosesOnItsOwnLine) {
+  const int along = 30, around = 41;  // odd: no vertex on the crest y = 0
+  Mesh m;
+  m.vertices.resize((along + 1) * (around + 1), 3);
+  for (int i = 0; i <= along; ++i) {
+    for (int j = 0; j <= around; ++j) {
+      const double a = M_PI * j / around;
+      m.vertices.row(i * (around + 1) + j) << 3.0 * i / along, std::cos(a), std::sin(a);
+    }
+  }
+  m.triangles.resize(2 * along * around, 3);
+  int t = 0;
+  for (int i = 0; i < along; ++i) {
+    for (int j = 0; j < around; ++j) {
+      const int v = i * (around + 1) + j, w = v + around + 1;
+      m.triangles.row(t++) << v, w, v + 1;
+      m.triangles.row(t++) << v + 1, w, w + 1;
+    }
+  }
+  const Slicer slicer(m);
+  SliceOptions o = options();
+  o.build_solid = false;
+  for (int repeat = 0; repeat < 20; ++repeat) {
+    // The degenerate ring is dropped: the section is empty (no zero-area sliver object).
+    EXPECT_TRUE(slicer.slice(Plane::from_normal({1.5, 0, 0.5}, {0, 1, 0}), o).empty());
+    // Off the crest too: every y = c cuts the surface along one straight line.
+    EXPECT_TRUE(slicer.slice(Plane::from_normal({1.5, 0.3, 0.5}, {0, 1, 0}), o).empty());
+  }
+  // The end of a half circle bridged back to its start (the bridge bulges below the rim).
+  const Section end = slicer.slice(Plane::from_normal({1.0, 0, 0}, {1, 0, 0}), o);
+  ASSERT_EQ(end.contours.size(), 1u);
+  EXPECT_GT(end.area, M_PI / 2 * 0.99);
+  EXPECT_LT(end.area, M_PI / 2 + 1.0);
+  for (Eigen::Index k = 0; k < end.contours[0].points.rows(); ++k) {
+    ASSERT_LE(end.contours[0].points.row(k).norm(), 2.0) << "point " << k;
+  }
+}
+
 TEST(Slicer, UnweldedTrianglesAreChainedByEndpointDistance) {
   // Every triangle with its own three vertices (a "triangle soup", as unwelded STL gives).
   const Mesh welded = icosphere(1.0, 3);
