@@ -28,6 +28,7 @@ class _Layout:
     def __init__(self):
         self.operators, self.props, self.labels = [], [], []
         self.alert = self.enabled = self.use_property_split = False
+        self.operator_context = 'INVOKE_DEFAULT'  # read by the draw functions appended to menus
 
     def box(self):
         return self
@@ -70,3 +71,4 @@ def test_panels_draw(camel):
     assert {"source", "thickness", "area", "num_outer", "num_holes"} <= set(section.props)
     menu = _draw(bpy.types.PLANAR_SECTIONS_MT_object)
     assert "planar_sections.regular_sections" in menu.operators
+    assert "planar_sections.scanimation" in menu.operators  # appended by scanimation_operator

@@ -15,6 +15,26 @@ import os
 import time
 
 STYLES = ("mps", "stacked", "xyz", "radial")
+# The operator's feature types (mps_operator.FEATURE_TYPES; repeated here so that building the
+# parser needs no bpy).
+FEATURE_TYPES = ("global_axis", "global_pca", "symmetry_plane", "perpendicular_support",
+                 "symmetric_support", "segment_pca", "symmetry_axis", "ridge")
+
+
+def _weight(text):
+    """--weight TYPE=W: a feature type's weight (W >= 0)."""
+    name, sep, value = text.partition("=")
+    name = name.strip().replace("-", "_")
+    if not sep or name not in FEATURE_TYPES:
+        raise argparse.ArgumentTypeError(
+            f"must be TYPE=WEIGHT with TYPE one of {', '.join(FEATURE_TYPES)}, got '{text}'")
+    try:
+        weight = float(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: '{value}' in '{text}'") from None
+    if not (weight >= 0.0 and weight < float("inf")):
+        raise argparse.ArgumentTypeError(f"the weight must be >= 0, got '{text}'")
+    return name, weight
 
 
 def add_parser(commands, positive_float, positive_int, non_negative_float):
@@ -37,6 +57,16 @@ def add_parser(commands, positive_float, positive_int, non_negative_float):
                         help="regular styles: X, Y or Z (default Z)")
     parser.add_argument("--no-global-axes", action="store_true",
                         help="mps: leave out the global X/Y/Z features (rotation invariance)")
+    parser.add_argument("--no-pca", action="store_true",
+                        help="mps: leave out the global principal planes/axis")
+    parser.add_argument("--no-symmetry-planes", action="store_true",
+                        help="mps: leave out the reflective symmetry planes")
+    parser.add_argument("--no-symmetry-axes", action="store_true",
+                        help="mps: leave out the rotational symmetry axes")
+    parser.add_argument("--weight", type=_weight, action="append", default=[],
+                        metavar="TYPE=W",
+                        help="mps: weight of a feature type (default 1; repeatable): "
+                             + ", ".join(FEATURE_TYPES))
     parser.add_argument("--segments", action="store_true",
                         help="mps: also segment the model and use each segment's principal "
                              "planes or axis (slower)")
@@ -105,6 +135,7 @@ def render_preview(path, sections, size=(480, 360), samples=16):
     import bpy
     import numpy as np
     from mathutils import Vector
+    from planar_sections import cycles_render
 
     scene = bpy.context.scene
     hidden = [o for o in scene.objects if o not in sections and not o.hide_render]
@@ -128,13 +159,7 @@ def render_preview(path, sections, size=(480, 360), samples=16):
     previous = (scene.camera, scene.render.engine, scene.render.filepath)
     try:
         scene.camera = camera
-        scene.render.engine = 'CYCLES'
-        scene.cycles.device = 'CPU'
-        scene.cycles.samples = samples
-        scene.cycles.use_denoising = False  # Debian's Blender has no OpenImageDenoise
-        scene.render.resolution_x, scene.render.resolution_y = size
-        scene.render.resolution_percentage = 100
-        scene.render.image_settings.file_format = 'PNG'
+        cycles_render.use_cycles_cpu(scene, size, samples)
         scene.render.filepath = path
         if scene.world is None:
             scene.world = bpy.data.worlds.new("Preview world")
@@ -180,8 +205,12 @@ def run(args, out):
         extent = float((corners.max(axis=0) - corners.min(axis=0)).max()) if len(corners) else 0.0
         thickness = max(0.01 * extent, 1e-6)
     options = dict(thickness=thickness, refine=not args.no_refine,
-                   global_axes=not args.no_global_axes, segments=args.segments,
+                   global_axes=not args.no_global_axes, global_pca=not args.no_pca,
+                   symmetry_planes=not args.no_symmetry_planes,
+                   symmetry_axes=not args.no_symmetry_axes, segments=args.segments,
                    ridges=args.ridges, cover_segments=args.cover_segments)
+    weights = dict(args.weight)
+    options.update({f"weight_{name}": value for name, value in weights.items()})
     if args.planes is not None:
         options.update(mode='COUNT', count=args.planes)
     else:
@@ -219,8 +248,11 @@ def run(args, out):
     parameters = {"model": model, "object": source.name, "style": "mps",
                   "threshold": options.get("threshold"), "planes": args.planes,
                   "thickness": thickness, "refine": options["refine"],
-                  "global_axes": options["global_axes"], "segments": args.segments,
-                  "ridges": args.ridges}
+                  "global_axes": options["global_axes"], "global_pca": options["global_pca"],
+                  "symmetry_planes": options["symmetry_planes"],
+                  "symmetry_axes": options["symmetry_axes"], "segments": args.segments,
+                  "ridges": args.ridges, "cover_segments": args.cover_segments,
+                  "weights": {name: weights.get(name, 1.0) for name in FEATURE_TYPES}}
     timings = {"load": load_s, "features": facts["timings"]["features"],
                "select": facts["timings"]["select"], "refine": facts["timings"]["refine"],
                "mps": run_info["mps_s"], "slice": run_info["slice_s"],

@@ -53,16 +53,28 @@ def source_object(context):
     return obj
 
 
+def poll_fail(cls, message):
+    """False, with ``message`` as the tooltip of the greyed-out button."""
+    if hasattr(cls, "poll_message_set"):
+        cls.poll_message_set(message)
+    return False
+
+
+def poll_core_object_mode(cls, context):
+    """The compiled module is loaded and Blender is in Object Mode (else say which is not)."""
+    if not native_module.available():
+        return poll_fail(cls, native_module.error or "The compiled module is not loaded")
+    if context.mode != 'OBJECT':
+        return poll_fail(cls, "Switch to Object Mode first")
+    return True
+
+
 def _poll_source(cls, context):
     def fail(message):
-        if hasattr(cls, "poll_message_set"):
-            cls.poll_message_set(message)
-        return False
+        return poll_fail(cls, message)
 
-    if not native_module.available():
-        return fail(native_module.error or "The compiled module is not loaded")
-    if context.mode != 'OBJECT':
-        return fail("Switch to Object Mode first")
+    if not poll_core_object_mode(cls, context):
+        return False
     obj = source_object(context)
     if obj is None:
         return fail("Select a mesh object to slice")

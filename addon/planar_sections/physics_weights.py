@@ -8,7 +8,8 @@ import numpy as np
 from bpy.props import FloatProperty
 from mathutils import Vector
 
-from . import native_module, section_objects
+from . import section_objects
+from .operators import poll_core_object_mode
 
 WEIGHT_COLLECTION = "Physics Weights"
 
@@ -111,11 +112,7 @@ class PLANAR_SECTIONS_OT_add_weight(bpy.types.Operator):
 
     @classmethod
     def poll(cls, context):
-        if not native_module.available():
-            cls.poll_message_set(native_module.error or "The compiled module is not loaded")
-            return False
-        if context.mode != 'OBJECT':
-            cls.poll_message_set("Switch to Object Mode")
+        if not poll_core_object_mode(cls, context):
             return False
         if not scene_sections(context.scene):
             cls.poll_message_set("There are no sections to put a weight on")

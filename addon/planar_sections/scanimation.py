@@ -29,7 +29,7 @@ import bpy
 import numpy as np
 from mathutils import Matrix, Vector
 
-from . import mesh_transfer, native_module, section_objects
+from . import cycles_render, mesh_transfer, native_module, section_objects
 
 SCANIMATION_KEY = "ps_scanimation"
 APPARATUS_KEY = "ps_scanimation_apparatus"
@@ -184,13 +184,7 @@ def _light(collection, name, direction):
 
 
 def _render_settings(scene, resolution, samples):
-    scene.render.engine = 'CYCLES'
-    scene.cycles.device = 'CPU'
-    scene.cycles.samples = samples
-    scene.cycles.use_denoising = False  # Debian's Blender has no OpenImageDenoise
-    scene.render.resolution_x, scene.render.resolution_y = resolution
-    scene.render.resolution_percentage = 100
-    scene.render.image_settings.file_format = 'PNG'
+    cycles_render.use_cycles_cpu(scene, resolution, samples)
     scene.render.image_settings.color_mode = 'RGB'
     if scene.world is None:
         scene.world = bpy.data.worlds.new("Scanimation world")

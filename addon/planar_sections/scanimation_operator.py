@@ -13,8 +13,8 @@ import time
 import bpy
 from bpy.props import EnumProperty, FloatProperty, IntProperty
 
-from . import native_module, scanimation
-from .operators import _SectionOperator
+from . import scanimation
+from .operators import _SectionOperator, poll_core_object_mode
 
 # What the last run did (read by the command line for its report).
 last_run = {}
@@ -71,13 +71,7 @@ class PLANAR_SECTIONS_OT_scanimation(_SectionOperator, bpy.types.Operator):
 
     @classmethod
     def poll(cls, context):
-        if not native_module.available():
-            cls.poll_message_set(native_module.error or "The compiled module is not loaded")
-            return False
-        if context.mode != 'OBJECT':
-            cls.poll_message_set("Switch to Object Mode first")
-            return False
-        return True
+        return poll_core_object_mode(cls, context)
 
     def invoke(self, context, event):
         self.frame_start, self.frame_end = context.scene.frame_start, context.scene.frame_end

@@ -25,6 +25,21 @@ Eigen::Vector3d unit_axis(int axis) {
   return a;
 }
 
+/// Slots k = n·j + i in order of k, without planes: frame i, slice j, position (nj+i)/(nm).
+std::vector<ScanimationSlot> interleaved_slots(int n, int m) {
+  std::vector<ScanimationSlot> slots(static_cast<size_t>(n) * m);
+  for (int j = 0; j < m; ++j) {
+    for (int i = 0; i < n; ++i) {
+      ScanimationSlot& slot = slots[static_cast<size_t>(n) * j + i];
+      slot.index = n * j + i;
+      slot.frame = i;
+      slot.slice = j;
+      slot.position = static_cast<double>(n * j + i) / (n * m);
+    }
+  }
+  return slots;
+}
+
 }  // namespace
 
 ScanimationLayout scanimation_layout(const ScanimationOptions& options, const Bounds& bounds) {
@@ -46,7 +61,7 @@ ScanimationLayout scanimation_layout(const ScanimationOptions& options, const Bo
   const Eigen::Vector3d axis = unit_axis(a);
   layout.axis_min = bounds.min[a];
   layout.axis_max = bounds.max[a];
-  layout.slots.reserve(total);
+  layout.slots = interleaved_slots(n, m);
 
   if (options.arrangement == ScanimationArrangement::Linear) {
     const double extent = layout.axis_max - layout.axis_min;
@@ -54,18 +69,10 @@ ScanimationLayout scanimation_layout(const ScanimationOptions& options, const Bo
     layout.slab_width = extent / total;
     layout.thickness = layout.slab_width;
     const Eigen::Vector3d middle = bounds.center();
-    for (int j = 0; j < m; ++j) {
-      for (int i = 0; i < n; ++i) {
-        ScanimationSlot slot;
-        slot.index = n * j + i;
-        slot.frame = i;
-        slot.slice = j;
-        slot.position = static_cast<double>(n * j + i) / total;
-        Eigen::Vector3d origin = middle;
-        origin[a] = layout.axis_min + (slot.position + 0.5 / total) * extent;
-        slot.plane = Plane::from_normal(origin, axis);
-        layout.slots.push_back(slot);
-      }
+    for (ScanimationSlot& slot : layout.slots) {
+      Eigen::Vector3d origin = middle;
+      origin[a] = layout.axis_min + (slot.position + 0.5 / total) * extent;
+      slot.plane = Plane::from_normal(origin, axis);
     }
   } else {
     const Eigen::Vector3d center = options.center ? *options.center : bounds.center();
@@ -89,20 +96,12 @@ ScanimationLayout scanimation_layout(const ScanimationOptions& options, const Bo
             "(use a thinner section or fewer frames or slices)");
     Eigen::Vector3d on_axis = center;
     on_axis[a] = bounds.center()[a];
-    for (int j = 0; j < m; ++j) {
-      for (int i = 0; i < n; ++i) {
-        ScanimationSlot slot;
-        slot.index = n * j + i;
-        slot.frame = i;
-        slot.slice = j;
-        slot.position = static_cast<double>(n * j + i) / total;
-        const double angle = 2.0 * kPi * slot.position;
-        const Eigen::Vector3d outward =
-            std::cos(angle) * unit_axis(u) + std::sin(angle) * unit_axis(v);
-        // normal = outward × axis, so that x_axis × y_axis = normal with x outward, y = axis.
-        slot.plane = Plane::from_axes(on_axis, outward.cross(axis), outward);
-        layout.slots.push_back(slot);
-      }
+    for (ScanimationSlot& slot : layout.slots) {
+      const double angle = 2.0 * kPi * slot.position;
+      const Eigen::Vector3d outward =
+          std::cos(angle) * unit_axis(u) + std::sin(angle) * unit_axis(v);
+      // normal = outward × axis, so that x_axis × y_axis = normal with x outward, y = axis.
+      slot.plane = Plane::from_axes(on_axis, outward.cross(axis), outward);
     }
   }
   return layout;
