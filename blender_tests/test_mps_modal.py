@@ -255,3 +255,31 @@ def test_panel_shows_the_plane_space_image(cow):
     image = bpy.data.images[mps_operator.plane_space_image_name(cow)]
     if image.preview.icon_id:  # previews are made where there is a GPU context
         assert layout.icons == [(image.preview.icon_id, 8.0)]
+
+
+def test_cli_sets_every_feature_weight_and_switch(tmp_out):
+    import json
+
+    from planar_sections import cli_mps, mps_operator
+
+    assert cli_mps.FEATURE_TYPES == mps_operator.FEATURE_TYPES
+    out = tmp_out / "cow"
+    result = helpers.run([helpers.CLI, "generate", helpers.mesh_path("cow.off"), "--out", str(out),
+                          "--weight", "symmetry_plane=2.5", "--weight", "global-pca=0.5",
+                          "--weight", "ridge=0.25", "--ridges", "--no-symmetry-axes"])
+    assert result.returncode == 0, result.stderr
+    with open(out / "report.json", encoding="utf-8") as handle:
+        report = json.load(handle)
+    weights = report["parameters"]["weights"]
+    assert weights["symmetry_plane"] == 2.5 and weights["global_pca"] == 0.5
+    assert weights["ridge"] == 0.25 and weights["global_axis"] == 1.0
+    assert set(weights) == set(mps_operator.FEATURE_TYPES)
+    features = report["mps"]["features"]
+    assert all(f["weight"] == 2.5 for f in features if f["type"] == "symmetry_plane")
+    assert all(f["weight"] == 0.5 for f in features if f["type"] == "global_pca")
+    assert not [f for f in features if f["type"] == "symmetry_axis"]
+    assert report["parameters"]["symmetry_axes"] is False
+    for bad in ("nope=1", "ridge", "ridge=-1", "ridge=x"):
+        failed = helpers.run([helpers.CLI, "generate", helpers.mesh_path("cow.off"),
+                              "--out", str(out), "--weight", bad])
+        assert failed.returncode == 2 and "--weight" in failed.stderr, (bad, failed.stderr)
