@@ -129,15 +129,30 @@ def write_weight_map(path, weight_map):
         bpy.data.images.remove(image)
 
 
-def render_preview(path, sections, size=(480, 360), samples=16):
+def render_preview(path, sections, size=(480, 360), samples=16, colours=False):
     """A PNG of the section objects (the source hidden), seen from the front-right above, by
-    Cycles on the CPU so it works headless."""
+    Cycles on the CPU so it works headless. ``colours``: each section in its own colour
+    (temporary materials, removed afterwards)."""
     import bpy
     import numpy as np
     from mathutils import Vector
     from planar_sections import cycles_render
 
     scene = bpy.context.scene
+    painted = []
+    if colours:
+        from planar_sections.mps_operator import _palette
+
+        for obj, colour in zip(sections, _palette(len(sections))):
+            material = bpy.data.materials.new(f"Preview {obj.name}")
+            material.use_nodes = True
+            bsdf = material.node_tree.nodes.get("Principled BSDF")
+            if bsdf is not None:
+                bsdf.inputs["Base Color"].default_value = colour
+            material.diffuse_color = colour
+            painted.append((obj, list(obj.data.materials), material))
+            obj.data.materials.clear()
+            obj.data.materials.append(material)
     hidden = [o for o in scene.objects if o not in sections and not o.hide_render]
     for obj in hidden:
         obj.hide_render = True
@@ -171,6 +186,11 @@ def render_preview(path, sections, size=(480, 360), samples=16):
             bpy.data.objects.remove(obj, do_unlink=True)
         for obj in hidden:
             obj.hide_render = False
+        for obj, materials, material in painted:
+            obj.data.materials.clear()
+            for m in materials:
+                obj.data.materials.append(m)
+            bpy.data.materials.remove(material)
 
 
 def run(args, out):
