@@ -24,6 +24,7 @@
 // minimal sections (issue 3)
 #include "planar_sections/plane_space/minimal_sections.hpp"
 #include "planar_sections/scenes/scanimation.hpp"
+#include "planar_sections/scenes/silhouette.hpp"  // poly-postors (issue 6)
 #include "planar_sections/assembly/stability.hpp"
 #include "planar_sections/sheets/nest_parts.hpp"
 // physics (issue 5)
@@ -757,6 +758,186 @@ void bind_scanimation(py::module_& m) {
 }  // namespace
 // ---- end scanimation ------------------------------------------------------------------------
 
+// ---- Silhouettes (issue 6: poly-postors, thesis 7.6) ---------------------------------------
+// docs/python-api.md "Silhouettes" and docs/scenes.md. Kept in one function.
+namespace {
+
+py::array mask_out(const Mask& mask) {
+  py::array_t<std::uint8_t> a({static_cast<py::ssize_t>(mask.rows()), static_cast<py::ssize_t>(mask.cols())});
+  std::copy(mask.data(), mask.data() + mask.size(), a.mutable_data());
+  return std::move(a);
+}
+
+Mask mask_in(const py::handle& obj, const char* name) {
+  if (!py::isinstance<py::array>(obj)) {
+    throw py::type_error(std::string(name) + " must be a numpy array (bool or uint8)");
+  }
+  auto raw = py::reinterpret_borrow<py::array>(obj);
+  const char kind = raw.dtype().kind();
+  if (kind != 'b' && kind != 'u' && kind != 'i') {
+    throw py::type_error(std::string(name) + " must be a bool or integer array (nonzero = set), got " +
+                         describe(raw));
+  }
+  if (raw.ndim() != 2) throw py::value_error(std::string(name) + " must be 2-D, got " + describe(raw));
+  auto a = py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>::ensure(
+      py::module_::import("numpy").attr("not_equal")(raw, 0));
+  Mask m(a.shape(0), a.shape(1));
+  std::copy(a.data(), a.data() + a.size(), m.data());
+  return m;
+}
+
+std::vector<SilhouetteLayer> layers_in(const py::iterable& layers) {
+  std::vector<SilhouetteLayer> out;
+  for (const auto& item : layers) {
+    auto pair = item.cast<py::tuple>();
+    if (pair.size() != 2) throw py::value_error("each layer must be a (MaskFrame, mask) pair");
+    out.push_back({pair[0].cast<MaskFrame>(), mask_in(pair[1], "mask")});
+  }
+  return out;
+}
+
+void bind_silhouettes(py::module_& m) {
+  py::class_<MaskFrame>(m, "MaskFrame",
+      "A rectangle of square pixels in 3D: pixel (row r, col c) is centred at origin + (c+½)s·x_axis "
+      "+ (r+½)s·y_axis, row 0 at the bottom; normal = x_axis × y_axis points at the viewer.")
+      .def(py::init([](py::object origin, py::object x_axis, py::object y_axis, double pixel_size,
+                       int width, int height) {
+             MaskFrame f;
+             f.origin = vec3(origin, "origin");
+             f.x_axis = vec3(x_axis, "x_axis");
+             f.y_axis = vec3(y_axis, "y_axis");
+             f.pixel_size = pixel_size;
+             f.width = width;
+             f.height = height;
+             validate_frame(f);
+             return f;
+           }),
+           py::arg("origin"), py::arg("x_axis"), py::arg("y_axis"), py::arg("pixel_size"),
+           py::arg("width"), py::arg("height"))
+      .def_property_readonly("origin", [](const MaskFrame& f) { return vec_array(f.origin); })
+      .def_property_readonly("x_axis", [](const MaskFrame& f) { return vec_array(f.x_axis); })
+      .def_property_readonly("y_axis", [](const MaskFrame& f) { return vec_array(f.y_axis); })
+      .def_property_readonly("normal", [](const MaskFrame& f) { return vec_array(f.normal()); })
+      .def_property_readonly("center", [](const MaskFrame& f) { return vec_array(f.center()); })
+      .def_readonly("pixel_size", &MaskFrame::pixel_size)
+      .def_readonly("width", &MaskFrame::width)
+      .def_readonly("height", &MaskFrame::height)
+      .def("matrix", [](const MaskFrame& f) {
+        Eigen::Matrix4d mat = Eigen::Matrix4d::Identity();
+        mat.block<3, 1>(0, 0) = f.x_axis;
+        mat.block<3, 1>(0, 1) = f.y_axis;
+        mat.block<3, 1>(0, 2) = f.normal();
+        mat.block<3, 1>(0, 3) = f.center();
+        return mat;
+      }, "4x4: columns x_axis, y_axis, normal, centre (an orthographic camera's matrix_world "
+         "seeing exactly the frame; its ortho scale is pixel_size * max(width, height)).");
+
+  m.def("fit_frame",
+        [](const Mesh& mesh, const Plane& plane, int resolution, double margin) {
+          return fit_frame(mesh, plane, resolution, margin);
+        },
+        py::arg("mesh"), py::arg("plane"), py::arg("resolution"), py::arg("margin") = 0.05,
+        "Square resolution x resolution frame in the plane covering the mesh's projection along "
+        "its normal, with margin x the larger side on every side.");
+  m.def("view_frame",
+        [](py::object points, py::object toward_viewer, int resolution, double margin, py::object up) {
+          auto a = checked<double>(points, "points", 3);
+          Vertices p = Eigen::Map<const Vertices>(a.data(), a.shape(0), 3);
+          return view_frame(p, vec3(toward_viewer, "toward_viewer"), resolution, margin, vec3(up, "up"));
+        },
+        py::arg("points"), py::arg("toward_viewer"), py::arg("resolution"),
+        py::arg("margin") = 0.05, py::arg("up") = py::make_tuple(0.0, 0.0, 1.0),
+        "Orthographic view frame from toward_viewer (x = up × d, y = d × x) covering the points.");
+  m.def("rasterize_silhouette",
+        [](const Mesh& mesh, const MaskFrame& frame) {
+          Mask mask;
+          {
+            py::gil_scoped_release release;
+            mask = rasterize_silhouette(mesh, frame);
+          }
+          return mask_out(mask);
+        },
+        py::arg("mesh"), py::arg("frame"),
+        "The mesh's orthographic silhouette along the frame's normal: uint8 (height, width), row 0 at the bottom.");
+  m.def("rasterize_slab_silhouette",
+        [](const Mesh& mesh, const MaskFrame& frame, double depth) {
+          Mask mask;
+          {
+            py::gil_scoped_release release;
+            mask = rasterize_slab_silhouette(mesh, frame, depth);
+          }
+          return mask_out(mask);
+        },
+        py::arg("mesh"), py::arg("frame"), py::arg("depth"),
+        "The silhouette of the mesh's solid within depth of the frame's plane: uint8 (height, width).");
+  m.def("layered_silhouette",
+        [](py::iterable layers, const MaskFrame& view) {
+          const std::vector<SilhouetteLayer> in = layers_in(layers);
+          Mask mask;
+          {
+            py::gil_scoped_release release;
+            mask = layered_silhouette(in, view);
+          }
+          return mask_out(mask);
+        },
+        py::arg("layers"), py::arg("view"),
+        "What (MaskFrame, mask) layers (textured planes) cover in the orthographic view: uint8 (height, width).");
+  m.def("mask_iou",
+        [](py::object a, py::object b) { return mask_iou(mask_in(a, "a"), mask_in(b, "b")); },
+        py::arg("a"), py::arg("b"), "Intersection over union of two masks (1 for two empty ones).");
+  m.def("orbit_directions",
+        [](int count, double elevation_deg, py::object up) {
+          const auto d = orbit_directions(count, elevation_deg, vec3(up, "up"));
+          Vertices out(static_cast<Eigen::Index>(d.size()), 3);
+          for (size_t i = 0; i < d.size(); ++i) out.row(static_cast<Eigen::Index>(i)) = d[i].transpose();
+          return out;
+        },
+        py::arg("count") = 8, py::arg("elevation_deg") = 15.0, py::arg("up") = py::make_tuple(0.0, 0.0, 1.0),
+        "(count, 3) directions towards the viewer around up, azimuth 360°k/count from X, at the elevation.");
+
+  py::class_<SilhouetteMatch>(m, "SilhouetteMatch",
+      "A poly-postor's silhouettes against the model's: per view IoU, layers and frames.")
+      .def_property_readonly("layers", [](const SilhouetteMatch& s) {
+        py::list out;
+        for (const SilhouetteLayer& l : s.layers) out.append(py::make_tuple(l.frame, mask_out(l.mask)));
+        return out;
+      })
+      .def_readonly("view_frames", &SilhouetteMatch::view_frames)
+      .def_property_readonly("views", [](const SilhouetteMatch& s) {
+        Vertices out(static_cast<Eigen::Index>(s.views.size()), 3);
+        for (size_t i = 0; i < s.views.size(); ++i) out.row(static_cast<Eigen::Index>(i)) = s.views[i].transpose();
+        return out;
+      })
+      .def_readonly("iou", &SilhouetteMatch::iou)
+      .def_readonly("mean_iou", &SilhouetteMatch::mean_iou)
+      .def_readonly("min_iou", &SilhouetteMatch::min_iou);
+  m.def("match_silhouettes",
+        [](const Mesh& mesh, const std::vector<Plane>& planes, int layer_resolution,
+           int view_resolution, double margin, double depth, py::object views) {
+          SilhouetteMatchOptions o;
+          o.depth = depth;
+          o.layer_resolution = layer_resolution;
+          o.view_resolution = view_resolution;
+          o.margin = margin;
+          if (!views.is_none()) {
+            auto a = checked<double>(views, "views", 3);
+            for (py::ssize_t i = 0; i < a.shape(0); ++i) {
+              o.views.emplace_back(a.data()[3 * i], a.data()[3 * i + 1], a.data()[3 * i + 2]);
+            }
+          }
+          py::gil_scoped_release release;
+          return match_silhouettes(mesh, planes, o);
+        },
+        py::arg("mesh"), py::arg("planes"), py::kw_only(), py::arg("layer_resolution") = 256,
+        py::arg("view_resolution") = 128, py::arg("margin") = 0.05,
+        py::arg("depth") = std::numeric_limits<double>::infinity(), py::arg("views") = py::none(),
+        "How well the poly-postor of the planes reproduces the mesh's silhouette (IoU per view; "
+        "default views: 8 around Z at 15 degrees).");
+}
+
+}  // namespace
+// ---- end silhouettes ------------------------------------------------------------------------
+
 PYBIND11_MODULE(_core, m) {
   m.doc() = "Planar Sections core: plane-mesh slicing into planar sections (C++).";
   m.attr("__version__") = "0.1.0";
@@ -952,4 +1133,5 @@ PYBIND11_MODULE(_core, m) {
   bind_physics(m);   // issue 5: equilibrium and stress (thesis 5.4, Appendix A)
   bind_mps(m);       // issue 3: automatic minimal planar sections (thesis Chapter 4)
   bind_scanimation(m);  // issue 6: scanimations (thesis 7.4)
+  bind_silhouettes(m);  // issue 6: poly-postor silhouettes (thesis 7.6)
 }
