@@ -30,6 +30,7 @@ _OPTIONAL_MODULE_NAMES += ("physics_addon",)
 # issue 3: Generate Minimal Sections (operator and its panel)
 _OPTIONAL_MODULE_NAMES += ("mps_operator",)
 _OPTIONAL_MODULE_NAMES += ("scanimation_operator",)  # issue 6: scanimations (thesis 7.4)
+_OPTIONAL_MODULE_NAMES += ("polypostor_operator",)  # issue 6: poly-postors (thesis 7.6)
 
 _registered = []
 

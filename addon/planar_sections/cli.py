@@ -219,6 +219,15 @@ def _scanimation(args, out):
 COMMANDS["scanimation"] = _scanimation  # issue 6: scanimations (thesis 7.4)
 
 
+def _polypostor(args, out):
+    from planar_sections import cli_polypostor
+
+    return cli_polypostor.run(args, out)
+
+
+COMMANDS["polypostor"] = _polypostor  # issue 6: poly-postors (thesis 7.6)
+
+
 def main(argv):
     from planar_sections import cli_args
 

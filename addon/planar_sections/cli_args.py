@@ -101,6 +101,8 @@ def build_parser():
     cli_mps.add_parser(commands, _positive_float, _positive_int, _non_negative_float)
     from . import cli_scanimation  # scanimation (issue 6): interleaved animation sections
     cli_scanimation.add_parser(commands, _positive_float, _positive_int, _non_negative_float)
+    from . import cli_polypostor  # polypostor (issue 6): textured section planes and a crowd
+    cli_polypostor.add_parser(commands, _positive_float, _positive_int, _non_negative_float)
     return parser
 
 

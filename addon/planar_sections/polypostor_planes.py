@@ -36,6 +36,8 @@ VIEW_ELEVATION_DEG = 15.0
 # The search evaluates candidates at these (layer, view) resolutions; the result is evaluated
 # again at the caller's.
 SEARCH_RESOLUTION = (96, 80)
+# The reported match: each comparison view's size in pixels (the layers get the texture's).
+VIEW_RESOLUTION = 128
 MIN_GAIN = 0.002
 
 
@@ -66,6 +68,13 @@ def _best_depth(core, mesh, planes, depths, resolution, view_directions):
         if best is None or match.mean_iou > best[1] + 1e-12:
             best = (depth, match.mean_iou)
     return best
+
+
+def best_depth(core, mesh, planes, depths, view_directions=None, resolution=SEARCH_RESOLUTION):
+    """(depth, mean IoU) of the depth in ``depths`` whose poly-postor matches best."""
+    if view_directions is None:
+        view_directions = views(core)
+    return _best_depth(core, mesh, planes, depths, resolution, view_directions)
 
 
 def _unit(v):
