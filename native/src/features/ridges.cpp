@@ -10,8 +10,11 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <set>
+#include <thread>
 #include <string>
 
 #include "planar_sections/errors.hpp"
@@ -92,17 +95,15 @@ RidgeSet detect_ridges(const Mesh& mesh, const RidgeOptions& options, double wei
   VectorMap d1 = sm.add_property_map<Vertex, K::Vector_3>("v:d1", K::Vector_3(1, 0, 0)).first;
   VectorMap d2 = sm.add_property_map<Vertex, K::Vector_3>("v:d2", K::Vector_3(0, 1, 0)).first;
 
-  // Per-vertex jet fit (degree 3, Monge degree 3) over rings until min_neighbours points.
-  Monge fitter;
-  std::vector<K::Point_3> neighbourhood;
-  std::size_t fitted = 0;
-  for (Vertex v : sm.vertices()) {
-    if (++fitted % 512 == 0) progress_check(progress);
-    if (sm.is_isolated(v)) continue;
+  // Per-vertex jet fit (degree 3, Monge degree 3) over rings until min_neighbours points, on
+  // all cores (one fitter per thread; each vertex writes only its own property values).
+  const std::size_t num_vertices = sm.number_of_vertices();
+  const auto fit = [&](Monge& fitter, std::vector<K::Point_3>& neighbourhood, Vertex v) {
+    if (sm.is_isolated(v)) return;
     std::set<Vertex> seen = {v};
     std::vector<Vertex> ring = {v};
     while (seen.size() < static_cast<std::size_t>(options.min_neighbours) && !ring.empty() &&
-           seen.size() < sm.number_of_vertices()) {
+           seen.size() < num_vertices) {
       std::vector<Vertex> next;
       for (Vertex u : ring) {
         for (Vertex w : CGAL::vertices_around_target(sm.halfedge(u), sm)) {
@@ -111,7 +112,7 @@ RidgeSet detect_ridges(const Mesh& mesh, const RidgeOptions& options, double wei
       }
       ring.swap(next);
     }
-    if (seen.size() < 10) continue;
+    if (seen.size() < 10) return;
     neighbourhood.clear();
     neighbourhood.push_back(sm.point(v));
     for (Vertex u : seen) if (u != v) neighbourhood.push_back(sm.point(u));
@@ -123,6 +124,30 @@ RidgeSet detect_ridges(const Mesh& mesh, const RidgeOptions& options, double wei
     b3[v] = form.third_order_coefficients(3);
     d1[v] = form.maximal_principal_direction();
     d2[v] = form.minimal_principal_direction();
+  };
+  {
+    const std::size_t chunk = 512;
+    std::atomic<std::size_t> next{0};
+    const unsigned workers = std::max(
+        1u, std::min<unsigned>(std::thread::hardware_concurrency(),
+                               static_cast<unsigned>((num_vertices + chunk - 1) / chunk)));
+    std::vector<std::thread> pool;
+    for (unsigned w = 0; w < workers; ++w) {
+      pool.emplace_back([&] {  // workers must not throw: they stop when cancelled
+        Monge fitter;
+        std::vector<K::Point_3> neighbourhood;
+        for (std::size_t start = next.fetch_add(chunk); start < num_vertices;
+             start = next.fetch_add(chunk)) {
+          if (progress && progress->cancelled()) break;
+          const std::size_t end = std::min(num_vertices, start + chunk);
+          for (std::size_t i = start; i < end; ++i) {
+            fit(fitter, neighbourhood, Vertex(static_cast<SurfaceMesh::size_type>(i)));
+          }
+        }
+      });
+    }
+    for (std::thread& t : pool) t.join();
+    progress_check(progress);
   }
 
   CGAL::Ridge_approximation<SurfaceMesh, FTMap, VectorMap> ridges(sm, k1, k2, b0, b3, d1, d2, p1, p2);

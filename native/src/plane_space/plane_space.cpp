@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "planar_sections/plane_space/plane_space.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
@@ -10,7 +11,71 @@ namespace planar_sections {
 
 namespace {
 constexpr double kDeg = M_PI / 180.0;
+
+// Minimum of g over [−h, h]: a 9-sample scan, then a golden-section search around the best
+// sample (g is unimodal there; see SpindleDirection).
+template <typename G>
+std::pair<double, double> minimise(const G& g, double h) {
+  const int n = 8;
+  double best_x = -h, best = g(-h);
+  for (int i = 1; i <= n; ++i) {
+    const double x = -h + 2.0 * h * i / n;
+    const double v = g(x);
+    if (v < best) best = v, best_x = x;
+  }
+  double lo = best_x - 2.0 * h / n, hi = best_x + 2.0 * h / n;
+  const double gr = 0.5 * (std::sqrt(5.0) - 1.0);
+  double x1 = hi - gr * (hi - lo), x2 = lo + gr * (hi - lo);
+  double f1 = g(x1), f2 = g(x2);
+  for (int it = 0; it < 32; ++it) {
+    if (f1 < f2) {
+      hi = x2, x2 = x1, f2 = f1, x1 = hi - gr * (hi - lo), f1 = g(x1);
+    } else {
+      lo = x1, x1 = x2, f1 = f2, x2 = lo + gr * (hi - lo), f2 = g(x2);
+    }
+  }
+  if (f1 < best) best = f1, best_x = x1;
+  if (f2 < best) best = f2, best_x = x2;
+  return {best_x, best};
 }
+
+// Eq. 4.1 between a spindle and every d of one bin direction n_b, in O(1) per d after two 1D
+// searches per direction (instead of one search per bin). The spindle's planes are
+// n(ψ) = cos ψ u + sin ψ v (⊥ axis), d(ψ) = n(ψ)·p. With δ = ψ − ψ0 (ψ0: n_b's projection),
+// the angle is A(δ) = acos(ρ cos δ) ≥ |δ| and the offset B(δ) = n(ψ)·p = q cos(δ + ψ0 − ψp),
+// so dist(d_b) = min_δ A(δ) + |B(δ) − d_b|, and only |δ| < r matters for a coverage. On the side
+// B ≥ d_b the function is A + B − d_b, whose minimiser δ+ does not depend on d_b; likewise
+// A − B on the other side (δ−). The minimum is therefore at δ+ (if B(δ+) ≥ d_b), at δ− (if
+// B(δ−) ≤ d_b) or where B = d_b (two closed-form kinks): A is a spherical distance (convex)
+// and |B'| ≤ q < 1 in the unit cube, so A ± B is unimodal on the window.
+struct SpindleDirection {
+  double psi0 = 0.0, rho = 0.0, q = 0.0, psi_p = 0.0, r = 0.0;
+  double b_plus = 0.0, f_plus = 0.0, b_minus = 0.0, f_minus = 0.0;
+
+  double angle(double delta) const { return std::acos(std::clamp(rho * std::cos(delta), -1.0, 1.0)); }
+  double offset(double delta) const { return q * std::cos(delta + psi0 - psi_p); }
+
+  void prepare() {
+    const auto [dp, fp] = minimise([&](double x) { return angle(x) + offset(x); }, r);
+    const auto [dm, fm] = minimise([&](double x) { return angle(x) - offset(x); }, r);
+    b_plus = offset(dp), f_plus = fp, b_minus = offset(dm), f_minus = fm;
+  }
+  /// min(dist, r).
+  double distance(double db) const {
+    double best = r;
+    if (b_plus >= db) best = std::min(best, f_plus - db);
+    if (b_minus <= db) best = std::min(best, f_minus + db);
+    if (q > 0.0 && std::abs(db) <= q) {
+      const double c = std::acos(std::clamp(db / q, -1.0, 1.0));
+      for (const double sign : {1.0, -1.0}) {
+        const double delta = std::remainder(psi_p + sign * c - psi0, 2.0 * M_PI);
+        if (std::abs(delta) < r) best = std::min(best, angle(delta));
+      }
+    }
+    return best;
+  }
+};
+}  // namespace
 
 PlaneSpace::PlaneSpace(const PlaneSpaceOptions& options) : options_(options) {
   auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
@@ -68,6 +133,14 @@ std::vector<BinCoverage> PlaneSpace::coverage(const Feature& f) const {
                                                               : Eigen::Vector3d::Zero();
   const Eigen::Vector3d mid = f.axis_midpoint();
   const double p_perp = (mid - mid.dot(axis) * axis).norm();
+  // The spindle's frame, as in feature_distance (u, v ⊥ axis).
+  const Eigen::Vector3d su = f.form == FeatureForm::Spindle ? axis.unitOrthogonal()
+                                                            : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d sv = axis.cross(su);
+  SpindleDirection sd;
+  sd.r = r;
+  sd.q = std::hypot(mid.dot(su), mid.dot(sv));
+  sd.psi_p = std::atan2(mid.dot(sv), mid.dot(su));
   for (int p = 0; p < num_phi_; ++p) {
     for (int t = 0; t < num_theta_; ++t) {
       const Eigen::Vector3d& n = normals_[static_cast<std::size_t>(p) * num_theta_ + t];
@@ -80,9 +153,12 @@ std::vector<BinCoverage> PlaneSpace::coverage(const Feature& f) const {
       }
       if (lb >= r) continue;
       Eigen::Vector3d n0 = Eigen::Vector3d::Zero();
+      bool prepared = false;
       if (f.form == FeatureForm::Spindle) {
         n0 = n - n.dot(axis) * axis;
         n0 = n0.norm() > 1e-12 ? n0.normalized() : n0;
+        sd.rho = std::hypot(n.dot(su), n.dot(sv));
+        sd.psi0 = std::atan2(n.dot(sv), n.dot(su));
       }
       for (int k = 0; k < num_d_; ++k) {
         const double db = k * options_.d_step;
@@ -97,7 +173,13 @@ std::vector<BinCoverage> PlaneSpace::coverage(const Feature& f) const {
             lb + std::max(0.0, std::abs(n0.dot(mid) - db) - p_perp * r) >= r) {
           continue;
         }
-        const double dist = feature_distance(f, {n, db});
+        double dist;
+        if (f.form == FeatureForm::Spindle) {
+          if (!prepared) sd.prepare(), prepared = true;
+          dist = sd.distance(db);
+        } else {
+          dist = feature_distance(f, {n, db});
+        }
         if (dist < r) {
           out.push_back({index(t, p, k), static_cast<float>(1.0 - dist / r)});
         }

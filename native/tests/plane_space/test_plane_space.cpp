@@ -3,6 +3,8 @@
 // 4.3.5, 4.3.6).
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <cmath>
 
 #include "planar_sections/errors.hpp"
@@ -70,6 +72,31 @@ TEST(PlaneSpace, CoverageOfEachFormMatchesBruteForce) {
       s, capsule_feature(FeatureType::GlobalPca, at(100, -30, 0).normal, -0.2, 0.3, 1, "capsule"));
   expect_matches_brute_force(s, spindle_feature(FeatureType::GlobalPca, {0.1, -0.2, 0.0},
                                                 {0.3, 0.2, 0.1}, 1, "spindle"));
+}
+
+// Spindle coverage is computed per bin direction (two 1D searches, then O(1) per d); it must
+// equal Eq. 4.1's exact spindle distance (feature_distance) on many axes: through the origin,
+// far from it, along Z (the pole rows), along X, short and long.
+TEST(PlaneSpace, SpindleCoverageMatchesTheExactDistanceOnManyAxes) {
+  PlaneSpaceOptions o;
+  o.theta_step_deg = o.phi_step_deg = 4.0;
+  o.d_step = 0.04;
+  const PlaneSpace s(o);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> axes = {
+      {{0, 0, -0.4}, {0, 0, 0.4}},         {{0.3, 0.2, -0.1}, {0.3, 0.2, 0.3}},
+      {{-0.5, 0.1, 0.05}, {0.5, 0.1, 0.05}}, {{0.0, 0.0, 0.0}, {0.01, 0.02, 0.0}},
+      {{0.45, 0.45, 0.45}, {0.5, 0.5, 0.4}}};
+  for (int i = 0; i < 6; ++i) {
+    const Eigen::Vector3d a(u(rng), u(rng), u(rng)), b(u(rng), u(rng), u(rng));
+    axes.emplace_back(a, b);
+  }
+  for (std::size_t i = 0; i < axes.size(); ++i) {
+    expect_matches_brute_force(s, spindle_feature(FeatureType::Ridge, axes[i].first,
+                                                  axes[i].second, 1,
+                                                  "spindle " + std::to_string(i)));
+  }
 }
 
 TEST(PlaneSpace, PointFeatureOnABinCentreCoversItFullyAndNearPolesCoversTheRow) {
