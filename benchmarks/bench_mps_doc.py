@@ -147,9 +147,10 @@ length):
 {table(ridges)}
 
 Mean planes chosen: **{r_mean:.2f}** ({r_total} over {r_count} models). The cost is the jet fit
-at every vertex (features) and populating the plane space with the ridge spindles (select: a 1D
-search per bin); with 45k faces or more: {", ".join(f"{n} {s} s" for n, s in ridge50.items())} —
-over the 2 s target, so ridges stay off by default (docs/mps.md).
+at every vertex (features, on all cores) and populating the plane space with the ridge spindles
+(select); with 45k faces or more: {", ".join(f"{n} {s} s" for n, s in ridge50.items())}. Ridges
+stay opt-in: close to the 2 s target, and their planes do not persist under vertex noise
+(docs/mps.md, "Ridges by default?").
 
 **With segmentation** (`--segments`; three of the largest models left out):
 
