@@ -112,9 +112,12 @@ def test_esc_cancels_quickly_and_leaves_the_scene_untouched(scene):
     state = op.modal(bpy.context, SimpleNamespace(type='ESC', value='PRESS'))
     stopped = time.monotonic() - started
     assert state == {'CANCELLED'}
-    assert op._job.done and op._job.cancelled
-    assert stopped < 2.0, stopped  # the SDF segmentation is the one stage it cannot stop inside
+    # The operator returns at once (it waits at most CANCEL_WAIT_S for the core) ...
+    assert stopped < mps_operator.CANCEL_WAIT_S + 0.5, stopped
     assert any("cancelled" in message for _k, message in op.reports)
+    # ... and the core stops at its next safe point (after the SDF, if it was segmenting),
+    # with Error(CANCELLED); nothing is built from it.
+    assert op._job.wait(60.0) and op._job.cancelled, op._job.error
     assert set(bpy.data.objects) == objects
     assert set(bpy.data.images) == images and set(bpy.data.collections) == collections
     assert helpers.sections_in_scene() == [] and mps_operator.last_run == {}

@@ -33,7 +33,7 @@ FEATURE_TYPES = ("global_axis", "global_pca", "symmetry_plane", "perpendicular_s
 # What the last run did (read by the command line for its report).
 last_run = {}
 # The modal path's latest job and the progress text it last showed (for the UI tests).
-modal_state = {"job": None, "text": None}
+modal_state = {"job": None, "text": None, "ended": None}
 
 
 def _weight(name, description):
@@ -86,6 +86,8 @@ FEATURE_KEY = "ps_feature"
 PLANE_SPACE_PREFIX = "Plane Space: "
 # A run shows its progress once it has taken this long (seconds).
 PROGRESS_AFTER_S = 1.0
+# Esc waits this long for the core to stop before the operator returns anyway (seconds).
+CANCEL_WAIT_S = 0.5
 
 
 def plane_space_image_name(source):
@@ -305,8 +307,11 @@ class MpsJob:
         self._thread.join(timeout)
         return self.done
 
-    def cancel(self, timeout=10.0):
-        """Ask the core to stop and wait for it (it stops within a fraction of a second)."""
+    def cancel(self, timeout=CANCEL_WAIT_S):
+        """Ask the core to stop and wait up to `timeout` for it; True when it has stopped. It
+        stops at its next safe point, within a fraction of a second, except inside CGAL's SDF
+        segmentation, which cannot be interrupted: then the run ends (and is discarded) in the
+        background — nothing reads its result once the operator has returned."""
         self.progress.cancel()
         return self.wait(timeout)
 
@@ -432,15 +437,16 @@ class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.O
         self._timer = None
         self._showing = False
         self._job = MpsJob(native_module.core, mesh, self.core_options()).start()
-        modal_state.update(job=self._job, text=None)
+        modal_state.update(job=self._job, text=None, ended=None)
         return self._job
 
     def modal(self, context, event):
         job = self._job
         if event.type == 'ESC' and event.value == 'PRESS':
-            job.cancel()
+            stopped = job.cancel()
             self._end_modal(context)
-            self.report({'WARNING'}, "Generate Minimal Sections cancelled")
+            self.report({'WARNING'}, "Generate Minimal Sections cancelled" + (
+                "" if stopped else " (the segmentation finishes in the background)"))
             return {'CANCELLED'}
         if event.type != 'TIMER':
             return {'PASS_THROUGH'}  # navigate the view while the core works
@@ -493,6 +499,7 @@ class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.O
             context.area.header_text_set(text)
 
     def _end_modal(self, context):
+        modal_state["ended"] = time.perf_counter()
         window_manager = context.window_manager
         if getattr(self, "_timer", None) is not None:
             window_manager.event_timer_remove(self._timer)

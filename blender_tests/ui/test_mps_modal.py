@@ -2,7 +2,8 @@
 """UI test in a real Blender window: Generate Minimal Sections invoked as from the panel
 (INVOKE_DEFAULT) runs modal, the core on a worker thread. (1) On the cow it builds the same
 sections as execute(); (2) on the 75k-face bunny with ridges and segments (several seconds) the
-progress shows after a second, and a simulated Esc cancels it, leaving the scene untouched.
+progress shows after a second, and a simulated Esc ends the operator at once and cancels the
+core run, leaving the scene untouched.
 
 Run by run_ui_tests.sh (Xvfb):
 
@@ -126,13 +127,17 @@ def steps():
     pressed = time.monotonic()
     window.event_simulate(type='ESC', value='PRESS')
     window.event_simulate(type='ESC', value='RELEASE')
-    while not job.done and time.monotonic() - pressed < 10.0:
+    while mps_operator.modal_state["ended"] is None and time.monotonic() - pressed < 10.0:
         yield 0.05
+    ended = time.monotonic() - pressed
+    check("Esc ended the operator within 1.5 s", mps_operator.modal_state["ended"] is not None
+          and ended < 1.5, f"{ended:.2f} s")
+    while not job.done and time.monotonic() - pressed < 60.0:
+        yield 0.1
     stopped = time.monotonic() - pressed
     yield 0.3
-    check("Esc cancelled the core run", job.done and job.cancelled,
+    check("the core run stopped, cancelled", job.done and job.cancelled,
           f"done={job.done} error={job.error!r} after {stopped:.2f} s")
-    check("it stopped within 2 s", stopped < 2.0, f"{stopped:.2f} s")
     after = (set(bpy.data.objects), set(bpy.data.collections), set(bpy.data.images))
     check("the scene is untouched", after == before and sorted(sections()) == sorted(sections_before),
           f"{len(after[0])} objects, {len(before[0])} before")
