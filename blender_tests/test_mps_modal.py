@@ -248,6 +248,12 @@ def test_panel_shows_the_plane_space_image(cow):
         def template_icon(self, icon_value=0, scale=1.0):
             self.icons.append((icon_value, scale))
 
+        def column(self, **_kwargs):  # the operator's settings, drawn above the image
+            return self
+
+        def prop(self, _data, _name, **_kwargs):
+            pass
+
     panel = bpy.types.PLANAR_SECTIONS_PT_minimal_sections
     bpy.ops.planar_sections.generate_minimal_sections()
     image = mps_operator.panel_plane_space_image(bpy.context)

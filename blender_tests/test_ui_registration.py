@@ -72,3 +72,20 @@ def test_panels_draw(camel):
     menu = _draw(bpy.types.PLANAR_SECTIONS_MT_object)
     assert "planar_sections.regular_sections" in menu.operators
     assert "planar_sections.scanimation" in menu.operators  # appended by scanimation_operator
+
+
+def test_minimal_sections_panel_settings_drive_the_next_run(cow):
+    """The Minimal Sections panel shows the operator's settings (its last-used properties) and
+    the next Generate Minimal Sections starts from them."""
+    from planar_sections import mps_operator
+
+    idname = "planar_sections.generate_minimal_sections"
+    panel = _draw(bpy.types.PLANAR_SECTIONS_PT_minimal_sections)
+    assert idname in panel.operators
+    assert {"mode", "threshold", "refine", "thickness", "segments", "cover_segments",
+            "weight_global_axis", "weight_symmetry_plane", "weight_ridge"} <= set(panel.props)
+    settings = bpy.context.window_manager.operator_properties_last(idname)
+    settings.mode, settings.count = 'COUNT', 2
+    assert "count" in _draw(bpy.types.PLANAR_SECTIONS_PT_minimal_sections).props
+    bpy.ops.planar_sections.generate_minimal_sections('EXEC_DEFAULT', True)
+    assert len(mps_operator.last_run["sections"]) == 2

@@ -371,26 +371,7 @@ class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.O
         return _poll_source(cls, context)
 
     def draw(self, context):
-        layout = self.layout
-        layout.use_property_split = True
-        layout.prop(self, "mode")
-        layout.prop(self, "threshold" if self.mode == 'THRESHOLD' else "count")
-        col = layout.column(heading="Features")
-        col.prop(self, "global_axes")
-        col.prop(self, "global_pca")
-        col.prop(self, "symmetry_planes")
-        col.prop(self, "symmetry_axes")
-        col.prop(self, "ridges")
-        col.prop(self, "segments")
-        sub = col.column()
-        sub.active = self.segments
-        sub.prop(self, "cover_segments")
-        col = layout.column()
-        for name in FEATURE_TYPES:
-            col.prop(self, f"weight_{name}")
-        layout.prop(self, "refine")
-        layout.prop(self, "show_features")
-        layout.prop(self, "thickness")
+        draw_settings(self.layout, self)
 
     def core_options(self):
         """The keyword arguments of core.generate_minimal_sections for these settings."""
@@ -563,6 +544,30 @@ class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.O
         return {'FINISHED'}
 
 
+def draw_settings(layout, settings):
+    """The operator's settings: in its redo panel (``settings`` = the operator) and in the
+    sidebar panel (the operator's last-used properties, which the next run starts from)."""
+    layout.use_property_split = True
+    layout.prop(settings, "mode")
+    layout.prop(settings, "threshold" if settings.mode == 'THRESHOLD' else "count")
+    col = layout.column(heading="Features")
+    col.prop(settings, "global_axes")
+    col.prop(settings, "global_pca")
+    col.prop(settings, "symmetry_planes")
+    col.prop(settings, "symmetry_axes")
+    col.prop(settings, "ridges")
+    col.prop(settings, "segments")
+    sub = col.column()
+    sub.active = settings.segments
+    sub.prop(settings, "cover_segments")
+    col = layout.column(heading="Weights")
+    for name in FEATURE_TYPES:
+        col.prop(settings, f"weight_{name}")
+    layout.prop(settings, "refine")
+    layout.prop(settings, "show_features")
+    layout.prop(settings, "thickness")
+
+
 class PLANAR_SECTIONS_PT_minimal_sections(bpy.types.Panel):
     """Sidebar > Sections > Minimal Sections: the operator with its main settings (the rest in
     the redo panel)."""
@@ -577,6 +582,10 @@ class PLANAR_SECTIONS_PT_minimal_sections(bpy.types.Panel):
     def draw(self, context):
         layout = self.layout
         layout.operator(PLANAR_SECTIONS_OT_generate_minimal_sections.bl_idname)
+        settings = context.window_manager.operator_properties_last(
+            PLANAR_SECTIONS_OT_generate_minimal_sections.bl_idname)
+        if settings is not None:
+            draw_settings(layout.column(), settings)
         obj = context.active_object
         record = obj.get(MPS_KEY) if obj is not None else None
         if record is not None:
