@@ -131,3 +131,54 @@ def redo():
 def undo_push(message):
     with _window_override():
         bpy.ops.ed.undo_push(message=message)
+
+
+class RecordingLayout:
+    """Stands in for a UILayout: records what a panel or menu draws (operators, props, labels,
+    icons); sub-layouts are itself."""
+
+    def __init__(self):
+        self.operators, self.props, self.labels, self.icons, self.lists = [], [], [], [], []
+        self.alert = self.enabled = self.active = self.use_property_split = False
+        self.operator_context = 'INVOKE_DEFAULT'  # read by the draw functions appended to menus
+
+    def box(self):
+        return self
+
+    def column(self, **_kwargs):
+        return self
+
+    def row(self, **_kwargs):
+        return self
+
+    def separator(self):
+        pass
+
+    def label(self, text="", **_kwargs):
+        self.labels.append(text)
+
+    def operator(self, idname, **_kwargs):
+        self.operators.append(idname)
+        return self
+
+    def prop(self, _data, name, **_kwargs):
+        self.props.append(name)
+
+    def menu(self, idname, **_kwargs):
+        self.operators.append(idname)
+
+    def template_icon(self, icon_value=0, scale=1.0):
+        self.icons.append((icon_value, scale))
+
+    def template_list(self, list_type, _id, data, prop, *_args, **_kwargs):
+        self.lists.append((list_type, [item for item in getattr(data, prop)]))
+
+
+def draw_ui(cls):
+    """What the panel or menu class ``cls`` draws in the current context (a RecordingLayout)."""
+    from types import SimpleNamespace
+
+    layout = RecordingLayout()
+    cls.draw(SimpleNamespace(layout=layout), bpy.context)
+    return layout
+

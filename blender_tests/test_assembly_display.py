@@ -223,47 +223,18 @@ def test_dragging_with_slits_stays_interactive(cow):
     assert timings["slits"] < 200.0, timings
 
 
-class _Layout:
-    """Records what the Assembly panel draws."""
-
-    def __init__(self):
-        self.operators, self.props, self.labels, self.lists = [], [], [], []
-        self.alert = self.enabled = False
-
-    def row(self, **_kwargs):
-        return self
-
-    column = box = row
-
-    def label(self, text="", **_kwargs):
-        self.labels.append(text)
-
-    def operator(self, idname, **_kwargs):
-        self.operators.append(idname)
-
-    def prop(self, _data, name, **_kwargs):
-        self.props.append(name)
-
-    def template_list(self, list_type, _id, data, prop, *_args, **_kwargs):
-        self.lists.append((list_type, [item for item in getattr(data, prop)]))
-
-
 def test_assembly_panel_draws_the_switches_and_the_problems(cow):
-    from types import SimpleNamespace
-
     panel = bpy.types.PLANAR_SECTIONS_PT_assembly
     assert panel.poll(bpy.context)
-    layout = _Layout()
-    panel.draw(SimpleNamespace(layout=layout), bpy.context)
+    layout = helpers.draw_ui(panel)
     assert {"show_slits", "slit_clearance", "ground_at_zero", "contact_tolerance"} <= set(layout.props)
     assert layout.operators == ["planar_sections.check_assembly"] and not layout.lists
     xyz()
     bpy.ops.planar_sections.check_assembly('EXEC_DEFAULT', True)
-    layout = _Layout()
-    panel.draw(SimpleNamespace(layout=layout), bpy.context)
+    layout = helpers.draw_ui(panel)
     ((list_type, items),) = layout.lists
     assert list_type == "PLANAR_SECTIONS_UL_problems" and items
-    row = _Layout()
+    row = helpers.RecordingLayout()
     bpy.types.PLANAR_SECTIONS_UL_problems.draw_item(None, bpy.context, row, None, items[0], 0, None, "")
     assert row.labels == [items[0].message]
     assert "show_overlay" in layout.props and layout.labels[0].startswith("6 sections")

@@ -189,26 +189,12 @@ def test_cli_generate_plane_count_and_errors(tmp_out):
 
 
 def test_panel_shows_the_operator_and_the_explanation(cow):
-    class Layout:
-        def __init__(self):
-            self.operators, self.labels = [], []
-
-        def operator(self, idname, **_kwargs):
-            self.operators.append(idname)
-
-        def label(self, text="", **_kwargs):
-            self.labels.append(text)
-
-    from types import SimpleNamespace
-
     panel = bpy.types.PLANAR_SECTIONS_PT_minimal_sections
-    layout = Layout()
-    panel.draw(SimpleNamespace(layout=layout), bpy.context)
+    layout = helpers.draw_ui(panel)
     assert layout.operators == ["planar_sections.generate_minimal_sections"]
     assert layout.labels == []
     bpy.ops.planar_sections.generate_minimal_sections()
-    layout = Layout()
-    panel.draw(SimpleNamespace(layout=layout), bpy.context)  # the first section is active
+    layout = helpers.draw_ui(panel)  # the first section is active
     assert layout.labels[0].startswith("Plane 1: bin weight")
     assert len(layout.labels) >= 2
 

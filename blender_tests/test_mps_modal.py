@@ -235,31 +235,11 @@ def test_plane_space_image_after_a_run(cow):
 def test_panel_shows_the_plane_space_image(cow):
     from planar_sections import mps_operator
 
-    class Layout:
-        def __init__(self):
-            self.labels, self.icons = [], []
-
-        def operator(self, idname, **_kwargs):
-            pass
-
-        def label(self, text="", **_kwargs):
-            self.labels.append(text)
-
-        def template_icon(self, icon_value=0, scale=1.0):
-            self.icons.append((icon_value, scale))
-
-        def column(self, **_kwargs):  # the operator's settings, drawn above the image
-            return self
-
-        def prop(self, _data, _name, **_kwargs):
-            pass
-
     panel = bpy.types.PLANAR_SECTIONS_PT_minimal_sections
     bpy.ops.planar_sections.generate_minimal_sections()
     image = mps_operator.panel_plane_space_image(bpy.context)
     assert image.name == mps_operator.plane_space_image_name(cow)
-    layout = Layout()
-    panel.draw(SimpleNamespace(layout=layout), bpy.context)
+    layout = helpers.draw_ui(panel)
     assert any(text.startswith("Plane space") for text in layout.labels)
     image = bpy.data.images[mps_operator.plane_space_image_name(cow)]
     if image.preview.icon_id:  # previews are made where there is a GPU context

@@ -170,36 +170,8 @@ def test_cannot_simulate_without_sections(scene):
     assert not bpy.ops.planar_sections.add_weight.poll()
 
 
-class _Layout:
-    def __init__(self):
-        self.operators, self.props, self.labels = [], [], []
-        self.alert = self.enabled = self.use_property_split = False
-
-    def box(self):
-        return self
-
-    def column(self, **_kwargs):
-        return self
-
-    def row(self, **_kwargs):
-        return self
-
-    def label(self, text="", **_kwargs):
-        self.labels.append(text)
-
-    def operator(self, idname, **_kwargs):
-        self.operators.append(idname)
-
-    def prop(self, _data, name, **_kwargs):
-        self.props.append(name)
-
-
 def draw_panel():
-    from types import SimpleNamespace
-
-    layout = _Layout()
-    bpy.types.PLANAR_SECTIONS_PT_physics.draw(SimpleNamespace(layout=layout), bpy.context)
-    return layout
+    return helpers.draw_ui(bpy.types.PLANAR_SECTIONS_PT_physics)
 
 
 def test_panel_draws_settings_ratios_and_failing_places(scene):

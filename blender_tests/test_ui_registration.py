@@ -3,6 +3,8 @@
 
 import bpy
 
+import helpers
+
 from planar_sections import menus
 
 
@@ -22,42 +24,7 @@ def test_operators_are_undoable():
         assert {'REGISTER', 'UNDO'} <= operator.bl_options
 
 
-class _Layout:
-    """Records what a panel or menu draws."""
-
-    def __init__(self):
-        self.operators, self.props, self.labels = [], [], []
-        self.alert = self.enabled = self.use_property_split = False
-        self.operator_context = 'INVOKE_DEFAULT'  # read by the draw functions appended to menus
-
-    def box(self):
-        return self
-
-    def column(self, **_kwargs):
-        return self
-
-    def separator(self):
-        pass
-
-    def label(self, text="", **_kwargs):
-        self.labels.append(text)
-
-    def operator(self, idname, **_kwargs):
-        self.operators.append(idname)
-
-    def prop(self, _data, name, **_kwargs):
-        self.props.append(name)
-
-    def menu(self, idname, **_kwargs):
-        self.operators.append(idname)
-
-
-def _draw(cls):
-    from types import SimpleNamespace
-
-    layout = _Layout()
-    cls.draw(SimpleNamespace(layout=layout), bpy.context)
-    return layout
+_draw = helpers.draw_ui
 
 
 def test_panels_draw(camel):
