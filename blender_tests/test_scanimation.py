@@ -298,3 +298,49 @@ def test_cli_animated_blend(tmp_out, rolling_ball):
     # the ball moved: frame 0 (x = 0) and frame 3 (x = 1.5) cut the same slab differently
     assert areas[0] != pytest.approx(areas[3], rel=0.05)
     assert "frames" not in report["outputs"]
+
+
+def test_armature_deformation_is_sampled_per_frame(scene):
+    """A column whose upper bone twists 1.2 rad about its length between frames 1 and 9: the
+    upper sections of the last frame are the column's square turned by 1.2 rad."""
+    mesh = bpy.data.meshes.new("Column")
+    bm = bmesh.new()
+    bmesh.ops.create_cube(bm, size=1.0)
+    vertical = [e for e in bm.edges if abs(e.verts[0].co.z - e.verts[1].co.z) > 0.5]
+    bmesh.ops.subdivide_edges(bm, edges=vertical, cuts=7)  # vertex rings every 0.5 in z
+    for vertex in bm.verts:
+        vertex.co.z = (vertex.co.z + 0.5) * 4.0  # a 1 x 1 x 4 column standing on z = 0
+    bm.to_mesh(mesh)
+    bm.free()
+    column = bpy.data.objects.new("Column", mesh)
+    scene.collection.objects.link(column)
+    rig_data = bpy.data.armatures.new("Rig")
+    rig = bpy.data.objects.new("Rig", rig_data)
+    scene.collection.objects.link(rig)
+    helpers.make_active(rig)
+    bpy.ops.object.mode_set(mode='EDIT')
+    upper = rig_data.edit_bones.new("Upper")
+    upper.head, upper.tail = (0.0, 0.0, 2.0), (0.0, 0.0, 4.0)
+    bpy.ops.object.mode_set(mode='OBJECT')
+    column.modifiers.new("Armature", 'ARMATURE').object = rig
+    group = column.vertex_groups.new(name="Upper")
+    group.add([v.index for v in mesh.vertices if v.co.z > 2.0], 1.0, 'REPLACE')
+    bone = rig.pose.bones["Upper"]
+    bone.rotation_mode = 'XYZ'
+    for frame, angle in ((1, 0.0), (9, 1.2)):
+        bone.rotation_euler = (0.0, angle, 0.0)  # the bone's Y is its length: a twist
+        bone.keyframe_insert("rotation_euler", frame=frame)
+    scene.frame_set(1)
+    helpers.make_active(column)
+    result = _build(frame_start=1, frame_end=9, frames=3, slices=2, axis='Z')
+    by_index = {o["ps_scanimation"]["index"]: o for o in result["sections"]}
+
+    def half_width(obj):
+        points = np.vstack([np.asarray(r["points"]).reshape(-1, 2) for r in obj["ps_contours"]])
+        return float(np.abs(points).max())
+
+    # slice 1 of each frame is in the upper half (the planes at (3j+i+0.5)/6 of 0..4)
+    assert half_width(by_index[3]) == pytest.approx(0.5, abs=1e-3)          # frame 1: untwisted
+    turned = 0.5 * (math.cos(1.2) + math.sin(1.2))
+    assert half_width(by_index[5]) == pytest.approx(turned, abs=1e-3)      # frame 9: turned
+    assert by_index[5].planar_section.area == pytest.approx(1.0, rel=1e-3)
