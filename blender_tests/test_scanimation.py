@@ -107,6 +107,10 @@ def test_linear_sections_count_positions_and_thickness(rolling_ball):
     assert result["scene"].frame_start == 1 and result["scene"].frame_end == N
     assert result["scene"].camera.data.type == 'ORTHO'
     assert bpy.context.window.scene == result["scene"]
+    # the grille: one slit per slice of a frame, a sheet of the sections' material
+    grille = result["grille"]
+    assert grille.planar_section.is_section and grille.planar_section.num_holes == M
+    assert grille.planar_section.thickness == pytest.approx(slab, rel=1e-6)
 
 
 def test_radial_angles_are_360_nj_plus_i_over_nm(rolling_ball):
@@ -261,7 +265,9 @@ def test_cli_from_mesh_files_renders_frames_and_exports_cut_sheets(tmp_out):
                           "--format", "svg"])
     assert sheets.returncode == 0, sheets.stderr
     listing = json.loads((tmp_out / "sheets" / "sheets.json").read_text())
-    assert listing["num_parts"] >= 10  # empty sections (beyond the surface) have nothing to cut
+    names = [part["name"] for part in listing["parts"]]
+    assert sum("Scan" in name for name in names) >= 10  # empty sections have nothing to cut
+    assert any(name.endswith("Grille") for name in names)  # the viewer is cut too
 
 
 @pytest.mark.parametrize("args, words", [

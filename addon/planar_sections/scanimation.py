@@ -121,19 +121,17 @@ def _grille_material():
     return material
 
 
-def _plate(core, name, plane, rings, thickness, collection):
-    """A mesh object: the region of ``rings`` (outer + hole rings, plane frame) extruded."""
-    options = core.SectionOptions()
-    options.thickness = float(thickness)
-    solid = core.build_section(plane, [np.ascontiguousarray(r, dtype=np.float64) for r in rings],
-                               options)
-    mesh = mesh_transfer.mesh_from_arrays(name, solid.solid_vertices, solid.solid_triangles)
-    mesh.materials.append(_grille_material())
-    obj = bpy.data.objects.new(name, mesh)
-    obj.matrix_world = Matrix(np.asarray(plane.matrix()).tolist())
+def _plate(core, scene, name, plane, rings, thickness, collection):
+    """The grille or disc: a sourceless section object (its outline and slit holes stored as
+    contours, so it goes onto the cut sheets with the sections), dark, casting no shadow."""
+    options = section_objects.slice_options(thickness)
+    section = core.build_section(
+        plane, [np.ascontiguousarray(r, dtype=np.float64) for r in rings], options)
+    obj = section_objects.create(scene, None, section, thickness, collection=collection, name=name)
+    obj.data.materials[0] = _grille_material()
+    obj.planar_section.live = False  # it slides (keyframed): nothing to re-slice
     obj[APPARATUS_KEY] = True
     obj.visible_shadow = False  # light reaches the sections as if through a thin sheet
-    collection.objects.link(obj)
     return obj
 
 
@@ -281,13 +279,14 @@ def _linear_apparatus(core, scene, collection, layout, name, low, high, slit_rat
     y_lo, y_hi = float(local[:, 1].min()), float(local[:, 1].max())
     width, height = (x_hi - x_lo), (y_hi - y_lo)
     ortho_scale = 1.1 * max(width, height)
-    # the grille covers the whole camera frame wherever it slides (by up to (n-1) slabs)
-    x_mid, y_mid, reach = 0.5 * (x_lo + x_hi), 0.5 * (y_lo + y_hi), 0.55 * ortho_scale
-    outer = _rectangle(x_mid - reach - n * w, x_mid + reach, y_mid - reach, y_mid + reach)
+    # the grille covers the camera's frame (the model's extent + 5 % on each side) wherever it
+    # slides (by up to n - 1 slabs): a sheet one can cut and slide by hand
+    margin = 0.08 * max(width, height)
+    outer = _rectangle(x_lo - margin - n * w, x_hi + margin, y_lo - margin, y_hi + margin)
     half = 0.5 * slit_ratio * w
     slits = [_rectangle(x_lo + (p * n + 0.5) * w - half, x_lo + (p * n + 0.5) * w + half, y_lo, y_hi)
-             for p in range(-1, m + 1)]
-    grille = _plate(core, f"{name} Grille", plane, [outer] + slits, 0.02 * gap + 0.2 * w,
+             for p in range(m)]  # slits beyond the model would only ever show background
+    grille = _plate(core, scene, f"{name} Grille", plane, [outer] + slits, layout.thickness,
                     collection)
     base = grille.location.copy()
     for i in range(n):
@@ -352,7 +351,7 @@ def _radial_apparatus(core, scene, collection, layout, objects, name, low, high,
     gap = 0.15 * max(extent, radius)
     origin = center + axis * (0.5 * extent + gap)
     plane = core.Plane(origin, axis, u)
-    outer = _circle(1.6 * radius + gap, 96)
+    outer = _circle(1.6 * radius, 96)  # covers the square camera frame, half-side 1.1 R
     half = 0.5 * slit_ratio * step
     slits = []
     for j in range(m):
@@ -361,8 +360,8 @@ def _radial_apparatus(core, scene, collection, layout, objects, name, low, high,
         inner = np.column_stack([hub_radius * np.cos(arc), hub_radius * np.sin(arc)])
         outer_arc = np.column_stack([radius * np.cos(arc[::-1]), radius * np.sin(arc[::-1])])
         slits.append(np.vstack([inner, outer_arc]))
-    disc = _plate(core, f"{name} Slotted Disc", plane, [outer] + slits,
-                  0.02 * gap + 0.1 * hub_radius, collection)
+    disc = _plate(core, scene, f"{name} Slotted Disc", plane, [outer] + slits, layout.thickness,
+                  collection)
     ortho_scale = 2.2 * radius
     camera = _camera(scene, collection, f"{name} Viewer",
                      origin + axis * (gap + extent), -axis, u, ortho_scale)
