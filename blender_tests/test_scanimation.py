@@ -221,6 +221,8 @@ def test_bad_input_is_reported_not_raised(scene):
                                             arrangement='RADIAL', axis='Z', radial_thickness=10.0)
     with pytest.raises(RuntimeError, match="do not fit"):
         bpy.ops.planar_sections.scanimation(frame_start=1, frame_end=2, frames=5)
+    with pytest.raises(RuntimeError, match="more than 4096"):
+        bpy.ops.planar_sections.scanimation(frame_start=1, frame_end=100, frames=100, slices=100)
     assert len(bpy.data.scenes) == scenes  # nothing half-built
     assert not scanimation_operator.last_run
 

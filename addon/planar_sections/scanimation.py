@@ -35,6 +35,7 @@ SCANIMATION_KEY = "ps_scanimation"
 APPARATUS_KEY = "ps_scanimation_apparatus"
 AXES = ("X", "Y", "Z")
 GRILLE_MATERIAL = "Planar Sections Grille"
+MAX_SECTIONS = 4096  # each section is a Blender object: beyond this the scene gets sluggish
 
 
 class ScanimationError(ValueError):
@@ -60,6 +61,14 @@ def frame_numbers(frame_start, frame_end, count=None):
         raise ScanimationError(f"{count} frames do not fit in {frame_start}:{frame_end} "
                                f"({span + 1} frames)")
     return frames
+
+
+def check_count(frames, slices):
+    """Raise ScanimationError when n·m sections would be too many objects for a scene."""
+    if frames * int(slices) > MAX_SECTIONS:
+        raise ScanimationError(f"{frames} frames × {slices} slices = {frames * int(slices)} "
+                               f"sections is more than {MAX_SECTIONS} (one object each): use "
+                               f"fewer frames or slices")
 
 
 def _core_mesh(obj, depsgraph, what):
@@ -208,6 +217,7 @@ def build(context, name, meshes, source_frames, slices, arrangement='LINEAR', ax
     n = len(meshes)
     if n < 1:
         raise ScanimationError("a scanimation needs at least one frame")
+    check_count(n, slices)
     if not 0.0 < slit_ratio < 1.0:
         raise ScanimationError(f"the slit width must be between 0 and 1 slab, got {slit_ratio}")
     a = AXES.index(axis)

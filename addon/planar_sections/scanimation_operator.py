@@ -29,12 +29,14 @@ def _surfaces(operator, context):
         if len(objects) < 2:
             raise scanimation.ScanimationError(
                 "select at least two mesh objects: one per animation frame, in name order")
+        scanimation.check_count(len(objects), operator.slices)
         return objects[0].name, scanimation.object_surfaces(objects), [o.name for o in objects]
     obj = context.active_object
     if obj is None:
         raise scanimation.ScanimationError("select the animated mesh object")
     frames = scanimation.frame_numbers(operator.frame_start, operator.frame_end,
                                        operator.frames or None)
+    scanimation.check_count(len(frames), operator.slices)  # before evaluating every frame
     return obj.name, scanimation.animated_surfaces(scene, obj, frames), frames
 
 
