@@ -58,6 +58,33 @@ def _axis(text):
     return value
 
 
+def add_model_arguments(parser, what="slice"):
+    """MODEL, --object and --up (and the hidden per-command --verbose) of the commands that
+    read one model: a mesh file or a .blend. Check them with check_model()."""
+    parser.add_argument("model", metavar="MODEL",
+                        help="a mesh file (.obj .ply .stl .off) or a .blend (see --object)")
+    parser.add_argument("--object", metavar="NAME",
+                        help=f"the mesh object to {what} in a .blend (optional if it has one mesh)")
+    parser.add_argument("--up", type=_axis, default="Z",
+                        help="the mesh file's up axis, turned to Blender's Z (default Z; "
+                             "Y for Y-up files such as the CGAL meshes)")
+    parser.add_argument("--verbose", action="store_true", default=argparse.SUPPRESS,
+                        help=argparse.SUPPRESS)
+
+
+def check_model(args):
+    """CliError (status 2) for a model format the readers do not know, or --object / --up
+    given to the wrong kind of model."""
+    extension = os.path.splitext(args.model)[1].lower()
+    if extension not in MODEL_FORMATS:
+        raise CliError(f"unsupported model format '{extension or args.model}' "
+                       f"(use {', '.join(MODEL_FORMATS)})", status=2)
+    if args.object is not None and extension != ".blend":
+        raise CliError("--object only applies to a .blend model", status=2)
+    if args.up != "Z" and extension == ".blend":
+        raise CliError("--up only applies to a mesh file", status=2)
+
+
 def build_parser():
     parser = _Parser(
         prog="planar-sections",
@@ -70,8 +97,7 @@ def build_parser():
     slice_ = commands.add_parser(
         "slice", help="slice a model into regular sections",
         description="Slice MODEL into regular sections; writes OUT/sections.blend and OUT/report.json.")
-    slice_.add_argument("model", metavar="MODEL",
-                        help="a mesh file (.obj .ply .stl .off) or a .blend (see --object)")
+    add_model_arguments(slice_)
     slice_.add_argument("--style", choices=STYLES, required=True,
                         help="stacked: parallel along --axis; xyz: parallel along X, Y and Z; "
                              "radial: rotating around --axis")
@@ -83,13 +109,6 @@ def build_parser():
     slice_.add_argument("--thickness", type=_positive_float, required=True,
                         help="material thickness in model units")
     slice_.add_argument("--out", required=True, metavar="DIR", help="output folder (created)")
-    slice_.add_argument("--object", metavar="NAME",
-                        help="the mesh object to slice in a .blend (optional if it has one mesh)")
-    slice_.add_argument("--up", type=_axis, default="Z",
-                        help="the mesh file's up axis, turned to Blender's Z (default Z; "
-                             "Y for Y-up files such as the CGAL meshes)")
-    slice_.add_argument("--verbose", action="store_true", default=argparse.SUPPRESS,
-                        help=argparse.SUPPRESS)
 
     from . import cli_sheets  # sheets (issue 4): its arguments live beside its handler
     cli_sheets.add_parser(commands, _positive_float, _positive_int, _non_negative_float)
@@ -110,12 +129,5 @@ def parse(argv):
     """Parsed arguments; raises CliError for anything invalid (argparse's own --help exits 0)."""
     args = build_parser().parse_args(argv)
     if args.command == "slice":
-        extension = os.path.splitext(args.model)[1].lower()
-        if extension not in MODEL_FORMATS:
-            raise CliError(f"unsupported model format '{extension or args.model}' "
-                           f"(use {', '.join(MODEL_FORMATS)})", status=2)
-        if args.object is not None and extension != ".blend":
-            raise CliError("--object only applies to a .blend model", status=2)
-        if args.up != "Z" and extension == ".blend":
-            raise CliError("--up only applies to a mesh file", status=2)
+        check_model(args)
     return args

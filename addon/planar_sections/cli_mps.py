@@ -38,13 +38,14 @@ def _weight(text):
 
 
 def add_parser(commands, positive_float, positive_int, non_negative_float):
+    from .cli_args import add_model_arguments
+
     parser = commands.add_parser(
         "generate", help="choose the sections automatically (minimal planar sections)",
         description="Generate sections of MODEL; --style mps chooses the few planes that cover "
                     "its shape features (thesis Chapter 4). Writes OUT/sections.blend, "
                     "OUT/report.json and OUT/plane_space.png.")
-    parser.add_argument("model", metavar="MODEL",
-                        help="a mesh file (.obj .ply .stl .off) or a .blend (see --object)")
+    add_model_arguments(parser, "use")
     parser.add_argument("--style", choices=STYLES, default="mps",
                         help="mps (default), or a regular style as in 'slice'")
     amount = parser.add_mutually_exclusive_group()
@@ -82,27 +83,13 @@ def add_parser(commands, positive_float, positive_int, non_negative_float):
                         help="material thickness in model units (default 1%% of the largest "
                              "bounding-box extent)")
     parser.add_argument("--out", required=True, metavar="DIR", help="output folder (created)")
-    parser.add_argument("--object", metavar="NAME",
-                        help="the mesh object in a .blend (optional if it has one mesh)")
-    parser.add_argument("--up", default="Z", choices=("X", "Y", "Z"),
-                        help="the mesh file's up axis, turned to Blender's Z (default Z; "
-                             "Y for Y-up files such as the CGAL meshes)")
-    parser.add_argument("--verbose", action="store_true", default=argparse.SUPPRESS,
-                        help=argparse.SUPPRESS)
     return parser
 
 
 def _check(args):
-    from planar_sections.cli_args import MODEL_FORMATS, CliError
+    from planar_sections.cli_args import CliError, check_model
 
-    extension = os.path.splitext(args.model)[1].lower()
-    if extension not in MODEL_FORMATS:
-        raise CliError(f"unsupported model format '{extension or args.model}' "
-                       f"(use {', '.join(MODEL_FORMATS)})", status=2)
-    if args.object is not None and extension != ".blend":
-        raise CliError("--object only applies to a .blend model", status=2)
-    if args.up != "Z" and extension == ".blend":
-        raise CliError("--up only applies to a mesh file", status=2)
+    check_model(args)
     if args.style == "mps" and (args.count is not None or args.spacing is not None):
         raise CliError("--count and --spacing apply to the regular styles; use --threshold or "
                        "--planes with --style mps", status=2)

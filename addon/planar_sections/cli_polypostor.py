@@ -31,7 +31,7 @@ def _depth(text):
 
 
 def add_parser(commands, positive_float, positive_int, non_negative_float):
-    from .cli_args import number
+    from .cli_args import add_model_arguments, number
 
     parser = commands.add_parser(
         "polypostor", help="build a poly-postor (textured section planes) and a crowd of it",
@@ -39,8 +39,7 @@ def add_parser(commands, positive_float, positive_int, non_negative_float):
                     "or more until the silhouettes match: --tolerance) and build a light-weight "
                     "textured impostor and a crowd of its instances. Writes OUT/polypostor.blend, "
                     "OUT/textures/, OUT/report.json and OUT/preview.png.")
-    parser.add_argument("model", metavar="MODEL",
-                        help="a mesh file (.obj .ply .stl .off) or a .blend (see --object)")
+    add_model_arguments(parser, "use")
     parser.add_argument("--out", required=True, metavar="DIR", help="output folder (created)")
     amount = parser.add_mutually_exclusive_group()
     amount.add_argument("--planes", type=positive_int, help="exactly K minimal-section planes")
@@ -64,27 +63,13 @@ def add_parser(commands, positive_float, positive_int, non_negative_float):
     parser.add_argument("--seed", type=number(int, lambda v: v >= 0, ">= 0"), default=0,
                         help="random yaw of the crowd (default 0)")
     parser.add_argument("--no-preview", action="store_true", help="do not render OUT/preview.png")
-    parser.add_argument("--object", metavar="NAME",
-                        help="the mesh object in a .blend (optional if it has one mesh)")
-    parser.add_argument("--up", default="Z", choices=("X", "Y", "Z"),
-                        help="the mesh file's up axis, turned to Blender's Z (default Z; "
-                             "Y for Y-up files such as the CGAL meshes)")
-    parser.add_argument("--verbose", action="store_true", default=argparse.SUPPRESS,
-                        help=argparse.SUPPRESS)
     return parser
 
 
 def _check(args):
-    from planar_sections.cli_args import MODEL_FORMATS, CliError
+    from planar_sections.cli_args import CliError, check_model
 
-    extension = os.path.splitext(args.model)[1].lower()
-    if extension not in MODEL_FORMATS:
-        raise CliError(f"unsupported model format '{extension or args.model}' "
-                       f"(use {', '.join(MODEL_FORMATS)})", status=2)
-    if args.object is not None and extension != ".blend":
-        raise CliError("--object only applies to a .blend model", status=2)
-    if args.up != "Z" and extension == ".blend":
-        raise CliError("--up only applies to a mesh file", status=2)
+    check_model(args)
 
 
 def render_crowd_preview(path, scene, camera, hide, size=PREVIEW_SIZE, samples=8):
