@@ -26,7 +26,7 @@ import bpy
 import numpy as np
 from mathutils import Matrix, Vector
 
-from . import cycles_render, mesh_transfer
+from . import cycles_render, mesh_transfer, section_objects
 
 POLYPOSTOR_KEY = "ps_polypostor"
 CROWD_KEY = "ps_crowd"
@@ -40,15 +40,6 @@ def collection_name(source_name):
 
 def crowd_collection_name(source_name):
     return f"Crowd: {source_name}"
-
-
-def _child_collection(scene, name):
-    collection = bpy.data.collections.get(name)
-    if collection is None:
-        collection = bpy.data.collections.new(name)
-    if scene.collection.children.get(collection.name) is None:
-        scene.collection.children.link(collection)
-    return collection
 
 
 class _RenderState:
@@ -328,7 +319,7 @@ def build_impostor(scene, source, frames, textures, name=None, pack=True, facts=
     obj.location = Vector(origin.tolist())
     if hasattr(obj, "visible_shadow"):
         obj.visible_shadow = False
-    _child_collection(scene, collection_name(source.name)).objects.link(obj)
+    section_objects.scene_child_collection(scene, collection_name(source.name)).objects.link(obj)
     obj[POLYPOSTOR_KEY] = dict(facts or {}, source=source.name, planes=len(frames))
     return obj
 
@@ -406,7 +397,7 @@ def build_crowd(scene, impostor, source_name, count, spacing, seed=0, location=(
     obj.location = Vector(location)
     if hasattr(obj, "visible_shadow"):
         obj.visible_shadow = False
-    collection = _child_collection(scene, crowd_collection_name(source_name))
+    collection = section_objects.scene_child_collection(scene, crowd_collection_name(source_name))
     collection.objects.link(obj)
     modifier = obj.modifiers.new("Crowd", 'NODES')
     modifier.node_group = crowd_node_group(impostor)

@@ -22,15 +22,19 @@ def collection_name(source):
     return f"Sections: {source.name}"
 
 
-def section_collection(scene, source):
-    """The collection gathering the sections of ``source``, a child of the scene collection."""
-    name = collection_name(source)
+def scene_child_collection(scene, name):
+    """The collection ``name`` (made if missing), linked as a child of the scene collection."""
     collection = bpy.data.collections.get(name)
     if collection is None:
         collection = bpy.data.collections.new(name)
     if scene.collection.children.get(collection.name) is None:
         scene.collection.children.link(collection)
     return collection
+
+
+def section_collection(scene, source):
+    """The collection gathering the sections of ``source``, a child of the scene collection."""
+    return scene_child_collection(scene, collection_name(source))
 
 
 def section_material():
