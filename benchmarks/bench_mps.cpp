@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // MPS benchmark and explainer (issue 3), run by hand:
-//   build/native/bench_mps data/meshes/cow.off [more.off ...] [--mirror] [--no-axes] [--segments] [--ridges]
+//   build/native/bench_mps data/meshes/cow.off [more.off ...] [--mirror] [--no-axes] [--no-voting] [--segments] [--ridges]
 // Prints, per model: faces, time per stage, features per type, and every chosen plane with its
 // bin weight and covered features. See docs/mps.md and docs/benchmarks.md.
 #include <chrono>
@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--quiet")) verbose = false;
     if (!std::strcmp(argv[i], "--segments")) o.features.segments = true;
     if (!std::strcmp(argv[i], "--no-symmetry")) o.features.symmetry_planes = false;
+    if (!std::strcmp(argv[i], "--no-voting")) o.features.symmetry.voting = false;
     if (!std::strcmp(argv[i], "--ridges")) o.features.ridges = true;
     if (!std::strcmp(argv[i], "--cover-segments")) o.cover_segments = true;
     if (!std::strcmp(argv[i], "--threshold") && i + 1 < argc) o.selection.threshold = std::atof(argv[++i]);

@@ -36,6 +36,7 @@ add_library(planar_sections_core STATIC
   src/features/principal_axes.cpp
   src/features/surface_distance.cpp
   src/features/reflective_symmetry.cpp
+  src/features/symmetry_voting.cpp
   src/features/rotational_symmetry.cpp
   src/features/segmentation.cpp
   src/features/ridges.cpp

@@ -440,7 +440,7 @@ void bind_mps(py::module_& m) {
            bool global_pca, bool symmetry_planes, bool perpendicular_supports,
            bool symmetric_supports, bool refine, py::dict weights, double influence_radius,
            int max_planes, bool segments, bool symmetry_axes, bool ridges, bool cover_segments,
-           std::shared_ptr<Progress> progress) {
+           bool symmetry_voting, std::shared_ptr<Progress> progress) {
           MpsOptions o;
           o.progress = std::move(progress);
           o.selection.threshold = threshold;
@@ -451,6 +451,7 @@ void bind_mps(py::module_& m) {
           o.features.global_axes = global_axes;
           o.features.global_pca = global_pca;
           o.features.symmetry_planes = symmetry_planes;
+          o.features.symmetry.voting = symmetry_voting;
           o.features.segments = segments;
           o.features.symmetry_axes = symmetry_axes;
           o.features.ridges = ridges;
@@ -483,10 +484,12 @@ void bind_mps(py::module_& m) {
         py::arg("weights") = py::dict(), py::arg("influence_radius") = 0.1,
         py::arg("max_planes") = 32, py::arg("segments") = false, py::arg("symmetry_axes") = true,
         py::arg("ridges") = false, py::arg("cover_segments") = false,
-        py::arg("progress") = nullptr,
+        py::arg("symmetry_voting") = true, py::arg("progress") = nullptr,
         "Automatic minimal planar sections (thesis Chapter 4): features, plane-space cover, "
         "refinement. target_planes > 0 overrides the threshold; segments=True adds the SDF "
-        "segmentation's per-segment PCA features (slower). progress: a Progress the run "
+        "segmentation's per-segment PCA features (slower). symmetry_voting=False takes symmetry "
+        "plane candidates only from the PCA and X/Y/Z planes (no point-pair voting). progress: "
+        "a Progress the run "
         "reports to and that can cancel it from another thread (Error, code CANCELLED).");
   m.def("plane_distance",
         [](py::object n1, double d1, py::object n2, double d2) {

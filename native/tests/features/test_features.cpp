@@ -207,6 +207,96 @@ TEST(ReflectiveSymmetry, BoxHasItsThreeMidPlanes) {
   EXPECT_GT(mirrored_mean_distance(m, {Eigen::Vector3d::UnitX(), 0.1}), 0.04);
 }
 
+// The symmetry planes among `found` within 0.05 (Eq. 4.1) of `truth`.
+std::vector<SymmetryPlane> near_plane(const std::vector<SymmetryPlane>& found,
+                                      const SpacePlane& truth) {
+  std::vector<SymmetryPlane> out;
+  for (const SymmetryPlane& s : found) {
+    if (plane_distance(s.plane, truth) < 0.05) out.push_back(s);
+  }
+  return out;
+}
+
+TEST(ReflectiveSymmetry, VotingFindsTheFourMirrorPlanesOfATurnedSquarePrism) {
+  // Equal eigenvalues across the axis: the PCA basis there is the world's (4.3.1), so with the
+  // prism turned 20° about Z only its Z mid-plane is a principal or axis plane. Its four
+  // vertical mirror planes (two through the faces, two diagonal) come from voting alone.
+  const double turn = 20.0 * kDeg;
+  const Mesh m = normalize_to_unit_cube(
+      transformed(box({0.5, 0.5, 1.0}), Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()).toRotationMatrix())).mesh;
+  const PrincipalAxes axes = principal_axes(m);
+  SymmetryOptions pca_only;
+  pca_only.voting = false;
+  const auto without = detect_reflective_symmetries(m, axes, pca_only);
+  const auto with = detect_reflective_symmetries(m, axes);
+  ASSERT_EQ(without.size(), 1u);
+  EXPECT_NEAR(std::abs(without[0].plane.normal.z()), 1.0, 1e-6);
+  EXPECT_EQ(with.size(), 5u);
+  for (int k = 0; k < 4; ++k) {
+    const double a = turn + k * 45.0 * kDeg;
+    const SpacePlane truth{Eigen::Vector3d(std::cos(a), std::sin(a), 0.0), 0.0};
+    EXPECT_TRUE(near_plane(without, truth).empty()) << "PCA found plane " << k;
+    const auto found = near_plane(with, truth);
+    ASSERT_EQ(found.size(), 1u) << "plane at " << a / kDeg << "°";
+    EXPECT_EQ(found[0].source, "voting");
+    EXPECT_GT(found[0].score, 0.9);
+    EXPECT_LT(plane_distance(found[0].plane, truth), 0.01);
+  }
+  // Unturned, PCA gives the face planes and voting adds the diagonals.
+  const Mesh upright = normalize_to_unit_cube(box({0.5, 0.5, 1.0})).mesh;
+  int voted = 0;
+  for (const SymmetryPlane& s : detect_reflective_symmetries(upright, principal_axes(upright))) {
+    if (s.source != "voting") continue;
+    ++voted;
+    EXPECT_NEAR(std::abs(s.plane.normal.x()), std::sqrt(0.5), 0.01);
+    EXPECT_NEAR(std::abs(s.plane.normal.y()), std::sqrt(0.5), 0.01);
+  }
+  EXPECT_EQ(voted, 2);
+}
+
+TEST(ReflectiveSymmetry, VotingFindsThePlaneAnAsymmetricAppendageHidesFromThePca) {
+  // A slab symmetric about x = 0 with a small block on its +Y face at x = 0.7: the block tilts
+  // the principal axes about 8° off the slab's (beyond the ±4° polish), and the model is turned
+  // so that no world plane is near it either. The body is still mirror symmetric: score > 0.9.
+  const Mesh body = box({1.0, 0.9, 0.5});
+  const Mesh block = transformed(box({0.1, 0.1, 0.1}), Eigen::Matrix3d::Identity(), {0.7, 1.0, 0.0});
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(0.5, Eigen::Vector3d(0.3, 1, 0.2).normalized()).toRotationMatrix();
+  const UnitCubeNormalization n = normalize_to_unit_cube(transformed(join(body, block), R));
+  const SpacePlane truth = n.to_normalized(Plane::from_normal(Eigen::Vector3d::Zero(), R.col(0)));
+  const PrincipalAxes axes = principal_axes(n.mesh);
+  EXPECT_GT(std::acos(std::abs(axes.axes.col(0).dot(truth.normal))), 6.0 * kDeg);  // tilted
+  SymmetryOptions pca_only;
+  pca_only.voting = false;
+  EXPECT_TRUE(near_plane(detect_reflective_symmetries(n.mesh, axes, pca_only), truth).empty());
+  const auto found = near_plane(detect_reflective_symmetries(n.mesh, axes), truth);
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_EQ(found[0].source, "voting");
+  EXPECT_GT(found[0].score, 0.9);
+  // The clusters themselves: the largest is this plane.
+  const auto clusters = voted_symmetry_candidates(n.mesh, axes.centroid);
+  ASSERT_FALSE(clusters.empty());
+  EXPECT_LT(plane_distance(clusters[0].plane, truth), 0.05);
+  EXPECT_GT(clusters[0].votes, 0.03 * clusters[0].total_votes);
+}
+
+TEST(ReflectiveSymmetry, VotingAddsNoArbitraryPlanesToSpheresOrSurfacesOfRevolution) {
+  // Every plane through a sphere's centre, or through a torus's axis, is a symmetry: votes
+  // form no cluster (sphere) or a continuum (torus), and no arbitrary member is added.
+  for (const Mesh& shape : {uv_sphere(1.5, 48, 24), icosphere(1.0, 3), torus(1.0, 0.3, 64, 24),
+                            cylinder(0.3, 0.5, 64)}) {
+    const Mesh m = normalize_to_unit_cube(shape).mesh;
+    const auto s = detect_reflective_symmetries(m, principal_axes(m));
+    EXPECT_EQ(s.size(), 3u);
+    for (const SymmetryPlane& p : s) EXPECT_NE(p.source, "voting");
+  }
+  const Mesh sphere = normalize_to_unit_cube(icosphere(1.0, 3)).mesh;
+  EXPECT_TRUE(voted_symmetry_candidates(sphere, principal_axes(sphere).centroid).empty());
+  SymmetryOptions bad;
+  bad.voting_samples = 1;
+  EXPECT_THROW(detect_reflective_symmetries(sphere, principal_axes(sphere), bad), Error);
+}
+
 TEST(ExtractFeatures, SwitchesAndWeights) {
   const Mesh m = normalize_to_unit_cube(box({1.0, 0.9, 0.8})).mesh;
   FeatureOptions o;

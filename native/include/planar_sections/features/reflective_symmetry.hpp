@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Global reflective symmetry planes (thesis Section 4.3.4). Candidates come from the principal
-// planes and the axis planes through the surface centroid; each is verified by mirroring
-// area-weighted surface samples and measuring their mean distance to the surface (CGAL's AABB
-// tree closest point), polished by a small bounded search, and scored.
+// planes and the axis planes through the surface centroid, and from voting over point pairs
+// with similar local geometry (Mitra et al. 2006): each pair of surface samples whose principal
+// curvatures agree and whose normals are each other's mirror images votes for the plane that
+// swaps them, and the densest clusters of votes are candidates too. Each candidate is verified
+// by mirroring area-weighted surface samples and measuring their mean distance to the surface
+// (CGAL's AABB tree closest point), polished by a small bounded search, and scored.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "planar_sections/features/principal_axes.hpp"
@@ -24,14 +28,44 @@ struct SymmetryOptions {
   /// Polish each candidate by a bounded pattern search (±4°, ±0.04) minimising the mean
   /// mirrored distance (at most 60 evaluations of 300 samples). Default true.
   bool refine = true;
+  /// Also take candidates from point-pair voting (`voted_symmetry_candidates`). Default true.
+  bool voting = true;
+  /// Surface samples that vote (area-weighted, fixed seed), paired with each other. Default 1000.
+  int voting_samples = 1000;
+  /// Vote clusters are tried largest first (a 100-sample look each) until this many have passed
+  /// the look and been verified in full. Default 4.
+  int voting_candidates = 4;
+  /// A cluster must hold at least this fraction of all votes. Default 0.03: rejects the
+  /// directionless vote clouds of spheres and surfaces of revolution.
+  double voting_min_support = 0.03;
+};
+
+/// A cluster of point-pair votes: its mean plane and the votes within its radius.
+struct SymmetryVoteCluster {
+  SpacePlane plane;     // normalised coordinates, d ≥ 0
+  int votes = 0;        // votes within the clustering radius (0.1, Eq. 4.1)
+  int total_votes = 0;  // all votes cast
 };
 
 struct SymmetryPlane {
   SpacePlane plane;            // normalised coordinates, d ≥ 0
   double mean_distance = 0.0;  // mean distance of the mirrored samples to the surface
   double score = 0.0;          // 1 − mean_distance / tolerance, clamped to [0, 1]
-  std::string source;          // the candidate it came from ("PCA e1", "axis X", ...)
+  std::string source;          // the candidate it came from ("PCA e1", "axis X", "voting", ...)
 };
+
+/// Point-pair voting (Mitra et al. 2006, reduced to reflections). `options.voting_samples`
+/// area-weighted samples carry their face normal and principal curvatures (a per-face shape
+/// operator fitted to angle-weighted vertex normals, Rusinkiewicz 2004). Pairs whose curvature
+/// signatures (atan(0.05 k1), atan(0.05 k2)) differ by at most 0.1, that are at least 0.05
+/// apart, whose bisecting plane passes within 0.05 of `centroid` (a global symmetry fixes the
+/// centroid) and mirrors one normal onto the other within 15° vote for that plane. Votes are
+/// clustered by mean shift (flat kernel, radius 0.1 in Eq. 4.1) from the densest (θ, φ, d)
+/// bins; the clusters holding at least `voting_min_support` of the votes, largest first.
+/// Unverified. `mesh` should be normalised.
+std::vector<SymmetryVoteCluster> voted_symmetry_candidates(const Mesh& mesh,
+                                                           const Eigen::Vector3d& centroid,
+                                                           const SymmetryOptions& options = {});
 
 /// Mean distance from the mirror images of `samples` surface points to the surface.
 double mirrored_mean_distance(const Mesh& mesh, const SpacePlane& plane, int samples = 1500);
