@@ -142,6 +142,25 @@ def test_square_prism_has_a_four_fold_symmetry_axis(core):
     assert off.symmetry_axes == [] and all(f.type_name != "symmetry_axis" for f in off.features)
 
 
+def test_symmetry_voting_finds_the_mirror_planes_pca_cannot(core):
+    # A square prism turned 20° about Z: its vertical mirror planes are no principal or world
+    # planes (equal eigenvalues across the axis), so only point-pair voting finds them.
+    v, t = box(0.5, 0.5, 1.0)
+    a = math.radians(20.0)
+    rz = np.array([[math.cos(a), -math.sin(a), 0], [math.sin(a), math.cos(a), 0], [0, 0, 1]])
+    mesh = core.Mesh(np.ascontiguousarray(v @ rz.T), t)
+    voted = core.generate_minimal_sections(mesh)
+    plain = core.generate_minimal_sections(mesh, symmetry_voting=False)
+    assert [s.source for s in plain.symmetries] == ["PCA e1"]
+    sources = [s.source for s in voted.symmetries]
+    assert sources.count("voting") == 4 and len(sources) == 5
+    for k in range(4):
+        n = (math.cos(a + k * math.pi / 4), math.sin(a + k * math.pi / 4), 0.0)
+        best = min(core.plane_distance(n, 0.0, s.normal, s.d) for s in voted.symmetries)
+        assert best < 0.01
+    assert all(s.score > 0.9 for s in voted.symmetries)
+
+
 def rounded_box(level=4, p=8.0):
     v, t = icosphere(level)
     s = (np.abs(v) ** p).sum(axis=1) ** (1.0 / p)

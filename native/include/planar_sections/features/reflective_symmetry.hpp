@@ -35,9 +35,9 @@ struct SymmetryOptions {
   /// Vote clusters are tried largest first (a 100-sample look each) until this many have passed
   /// the look and been verified in full. Default 4.
   int voting_candidates = 4;
-  /// A cluster must hold at least this fraction of all votes. Default 0.03: rejects the
+  /// A cluster must hold at least this fraction of all votes. Default 0.02: rejects the
   /// directionless vote clouds of spheres and surfaces of revolution.
-  double voting_min_support = 0.03;
+  double voting_min_support = 0.02;
 };
 
 /// A cluster of point-pair votes: its mean plane and the votes within its radius.
