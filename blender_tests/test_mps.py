@@ -103,6 +103,33 @@ def test_segments_switch(cow):
     assert planes and all(p["segment"] >= 0 for p in planes)
 
 
+def test_symmetry_voting_switch(scene):
+    """A square prism turned 20° about Z: its four vertical mirror planes come only from
+    point-pair voting (Symmetry Voting, on by default); the settings show the switch."""
+    import math
+
+    from planar_sections import mesh_transfer, mps_operator
+
+    a = math.radians(20.0)
+    turn = np.array([[math.cos(a), -math.sin(a), 0], [math.sin(a), math.cos(a), 0], [0, 0, 1]])
+    v = np.array([[x, y, z] for x in (-0.5, 0.5) for y in (-0.5, 0.5) for z in (-1, 1)], float)
+    quads = [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)]
+    tris = np.array([t for q in quads for t in ((q[0], q[1], q[2]), (q[0], q[2], q[3]))], np.int32)
+    data = mesh_transfer.mesh_from_arrays("prism", np.ascontiguousarray(v @ turn.T), tris)
+    prism = bpy.data.objects.new("prism", data)
+    bpy.context.scene.collection.objects.link(prism)
+    helpers.make_active(prism)
+    bpy.ops.planar_sections.generate_minimal_sections()
+    sources = [s["source"] for s in mps_operator.last_run["mps"]["symmetries"]]
+    assert sources.count("voting") == 4 and len(sources) == 5
+    bpy.ops.planar_sections.generate_minimal_sections(symmetry_voting=False)
+    assert [s["source"] for s in mps_operator.last_run["mps"]["symmetries"]] == ["PCA e1"]
+    layout = helpers.RecordingLayout()
+    mps_operator.draw_settings(layout, bpy.context.window_manager.operator_properties_last(
+        "planar_sections.generate_minimal_sections"))
+    assert "symmetry_voting" in layout.props
+
+
 def test_show_features_adds_helper_objects(cow):
     from planar_sections import mps_operator
 

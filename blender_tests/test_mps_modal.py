@@ -255,7 +255,8 @@ def test_cli_sets_every_feature_weight_and_switch(tmp_out):
     out = tmp_out / "cow"
     result = helpers.run([helpers.CLI, "generate", helpers.mesh_path("cow.off"), "--out", str(out),
                           "--weight", "symmetry_plane=2.5", "--weight", "global-pca=0.5",
-                          "--weight", "ridge=0.25", "--ridges", "--no-symmetry-axes"])
+                          "--weight", "ridge=0.25", "--ridges", "--no-symmetry-axes",
+                          "--no-symmetry-voting"])
     assert result.returncode == 0, result.stderr
     with open(out / "report.json", encoding="utf-8") as handle:
         report = json.load(handle)
@@ -268,6 +269,8 @@ def test_cli_sets_every_feature_weight_and_switch(tmp_out):
     assert all(f["weight"] == 0.5 for f in features if f["type"] == "global_pca")
     assert not [f for f in features if f["type"] == "symmetry_axis"]
     assert report["parameters"]["symmetry_axes"] is False
+    assert report["parameters"]["symmetry_voting"] is False
+    assert all(s["source"] != "voting" for s in report["mps"]["symmetries"])
     for bad in ("nope=1", "ridge", "ridge=-1", "ridge=x"):
         failed = helpers.run([helpers.CLI, "generate", helpers.mesh_path("cow.off"),
                               "--out", str(out), "--weight", bad])

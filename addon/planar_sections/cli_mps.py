@@ -62,6 +62,9 @@ def add_parser(commands, positive_float, positive_int, non_negative_float):
                         help="mps: leave out the global principal planes/axis")
     parser.add_argument("--no-symmetry-planes", action="store_true",
                         help="mps: leave out the reflective symmetry planes")
+    parser.add_argument("--no-symmetry-voting", action="store_true",
+                        help="mps: symmetry plane candidates only from the principal and X/Y/Z "
+                             "planes (no point-pair voting)")
     parser.add_argument("--no-symmetry-axes", action="store_true",
                         help="mps: leave out the rotational symmetry axes")
     parser.add_argument("--weight", type=_weight, action="append", default=[],
@@ -214,6 +217,7 @@ def run(args, out):
     options = dict(thickness=thickness, refine=not args.no_refine,
                    global_axes=not args.no_global_axes, global_pca=not args.no_pca,
                    symmetry_planes=not args.no_symmetry_planes,
+                   symmetry_voting=not args.no_symmetry_voting,
                    symmetry_axes=not args.no_symmetry_axes, segments=args.segments,
                    ridges=args.ridges, cover_segments=args.cover_segments)
     weights = dict(args.weight)
@@ -257,6 +261,7 @@ def run(args, out):
                   "thickness": thickness, "refine": options["refine"],
                   "global_axes": options["global_axes"], "global_pca": options["global_pca"],
                   "symmetry_planes": options["symmetry_planes"],
+                  "symmetry_voting": options["symmetry_voting"],
                   "symmetry_axes": options["symmetry_axes"], "segments": args.segments,
                   "ridges": args.ridges, "cover_segments": args.cover_segments,
                   "weights": {name: weights.get(name, 1.0) for name in FEATURE_TYPES}}

@@ -336,6 +336,10 @@ class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.O
                              description="Global PCA planes or axis as features (4.3.1)")
     symmetry_planes: BoolProperty(name="Symmetry Planes", default=True,
                                   description="Detected reflective symmetry planes (4.3.4)")
+    symmetry_voting: BoolProperty(name="Symmetry Voting", default=True,
+                                  description="With Symmetry Planes: also look for planes by "
+                                              "voting over point pairs with similar curvature, "
+                                              "not only the principal and X/Y/Z planes")
     weight_global_axis: _weight("Global Axis Weight", "Weight of the global X/Y/Z features")
     weight_global_pca: _weight("PCA Weight", "Weight of the principal plane/axis features")
     weight_symmetry_plane: _weight("Symmetry Weight", "Weight of symmetry planes")
@@ -378,7 +382,8 @@ class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.O
         return dict(
             threshold=self.threshold, target_planes=self.count if self.mode == 'COUNT' else 0,
             global_axes=self.global_axes, global_pca=self.global_pca,
-            symmetry_planes=self.symmetry_planes, refine=self.refine,
+            symmetry_planes=self.symmetry_planes, symmetry_voting=self.symmetry_voting,
+            refine=self.refine,
             segments=self.segments, symmetry_axes=self.symmetry_axes, ridges=self.ridges,
             cover_segments=self.cover_segments,
             weights={name: getattr(self, f"weight_{name}") for name in FEATURE_TYPES})
@@ -554,6 +559,9 @@ def draw_settings(layout, settings):
     col.prop(settings, "global_axes")
     col.prop(settings, "global_pca")
     col.prop(settings, "symmetry_planes")
+    sub = col.column()
+    sub.active = settings.symmetry_planes
+    sub.prop(settings, "symmetry_voting")
     col.prop(settings, "symmetry_axes")
     col.prop(settings, "ridges")
     col.prop(settings, "segments")
