@@ -143,10 +143,14 @@ std::vector<SymmetryPlane> detect_reflective_symmetries(const Mesh& mesh,
   // Returns whether the candidate took a full verification (it passed the quick look).
   const auto consider = [&](const Candidate& c, bool skip_polished) -> bool {
     // Voted planes come from noisy votes: they are kept apart from the planes already found by
-    // the plane-space influence radius (0.1), and merged with those within 0.15 after the polish.
+    // the plane-space influence radius (0.1), or by 0.15 from those scoring 0.9 or more, and
+    // merged with those within 0.15 after the polish (the better one stays).
     const double near = c.voted ? 0.1 : 0.05, merge = c.voted ? 0.15 : 0.05;
     bool duplicate = false;
-    for (const SymmetryPlane& s : found) duplicate |= plane_distance(s.plane, c.plane) < near;
+    for (const SymmetryPlane& s : found) {
+      const double dist = plane_distance(s.plane, c.plane);
+      duplicate |= dist < near || (c.voted && s.score >= 0.9 && dist < merge);
+    }
     if (skip_polished) {
       for (const SpacePlane& p : polished_starts) duplicate |= plane_distance(p, c.plane) < 0.05;
       for (const Line& l : continua) {
@@ -161,6 +165,8 @@ std::vector<SymmetryPlane> detect_reflective_symmetries(const Mesh& mesh,
     // Voted planes start closer (below): a stricter look.
     const double look = (c.voted ? 1.25 : 2.0) * options.tolerance;
     if (mirrored_mean(surface, plane, quick) > look) return false;
+    // and a second one with the polish's samples.
+    if (c.voted && mirrored_mean(surface, plane, polish_samples) > options.tolerance) return true;
     double mean = mirrored_mean(surface, plane, surface.num_samples());
     // A voted plane of a continuum (checked before the polish, which it would not survive).
     if (c.voted && mean < 2.0 * options.tolerance &&
@@ -168,9 +174,9 @@ std::vector<SymmetryPlane> detect_reflective_symmetries(const Mesh& mesh,
       return true;
     }
     // Only candidates already near a symmetry are worth polishing. A voted plane is the mean of
-    // many votes, so it starts closer: it must already score above 0 (measured: true symmetries
-    // start below half the tolerance, the clusters of unsymmetric models at 1.8 times it).
-    if (c.voted && mean >= options.tolerance) return true;
+    // many votes, so it starts closer: below 0.75 times the tolerance (measured: the true
+    // symmetries of the tests start below 0.45 times it, near-misses on animals at 0.5–0.9).
+    if (c.voted && mean >= 0.75 * options.tolerance) return true;
     if (options.refine && mean < 2.0 * options.tolerance) {
       polished_starts.push_back(plane);
       const SpacePlane polished = polish(surface, plane, polish_samples);
