@@ -32,11 +32,12 @@ struct SymmetryOptions {
   bool voting = true;
   /// Surface samples that vote (area-weighted, fixed seed), paired with each other. Default 1000.
   int voting_samples = 1000;
-  /// Vote clusters are tried largest first (a 100-sample look each) until this many have passed
-  /// the look and been verified in full. Default 4.
+  /// Vote clusters are tried largest first (a 100-sample look each, then 300 samples) until
+  /// this many have passed the looks and been verified in full. Default 4.
   int voting_candidates = 4;
-  /// A cluster must hold at least this fraction of all votes. Default 0.02: rejects the
-  /// directionless vote clouds of spheres and surfaces of revolution.
+  /// A cluster must hold at least this fraction of all votes (at most 12,000 kept). Default
+  /// 0.02: a sphere's directionless votes form no cluster (a surface of revolution's continuum
+  /// of planes does; its voted planes are rejected by the continuum check, see below).
   double voting_min_support = 0.02;
 };
 
@@ -71,7 +72,13 @@ std::vector<SymmetryVoteCluster> voted_symmetry_candidates(const Mesh& mesh,
 double mirrored_mean_distance(const Mesh& mesh, const SpacePlane& plane, int samples = 1500);
 
 /// Verified symmetry planes (score ≥ min_score), best first, duplicates (plane distance < 0.05)
-/// merged. `mesh` should be normalised (normalize_to_unit_cube).
+/// merged. With `options.voting`, after the principal and axis candidates the vote clusters are
+/// tried (source "voting"): skipped within 0.1 of a plane found (0.15 of one scoring ≥ 0.9) or
+/// 0.05 of a start already polished; looks of 100 samples (≤ 1.25 tolerance) and 300 samples
+/// (≤ tolerance); polished only when the full mean is below 0.75 tolerance; left out when the
+/// plane turned ±0.3 rad about its line with a plane found is still a symmetry (a continuum:
+/// a surface of revolution, a sphere); merged with a plane found within 0.15 (the better
+/// score stays). `mesh` should be normalised (normalize_to_unit_cube).
 std::vector<SymmetryPlane> detect_reflective_symmetries(const Mesh& mesh,
                                                         const PrincipalAxes& axes,
                                                         const SymmetryOptions& options = {});
