@@ -130,8 +130,8 @@ build), core only (normalisation, features, plane space + greedy selection, refi
 Blender). "features" counts the extracted features (supports added during selection excluded).
 Regenerated with `blender -b --python benchmarks/bench_mps_doc.py -- --out docs/benchmarks.md`.
 
-**Default features** (global X/Y/Z, global PCA, reflective symmetry planes, rotational
-symmetry axes). Pictures: the default minimal sections (Cycles, {PICTURE_SIZE[0]}×{PICTURE_SIZE[1]},
+**Default features** (global X/Y/Z, global PCA, reflective symmetry planes with point-pair
+voting, rotational symmetry axes). Pictures: the default minimal sections (Cycles, {PICTURE_SIZE[0]}×{PICTURE_SIZE[1]},
 `docs/images/mps/`).{note}
 
 {table(default, "images/mps", picture_planes)}
