@@ -352,3 +352,17 @@ def test_armature_deformation_is_sampled_per_frame(scene):
     turned = 0.5 * (math.cos(1.2) + math.sin(1.2))
     assert half_width(by_index[5]) == pytest.approx(turned, abs=1e-3)      # frame 9: turned
     assert by_index[5].planar_section.area == pytest.approx(1.0, rel=1e-3)
+
+
+def test_a_still_object_gets_a_warning(scene):
+    from planar_sections import scanimation
+
+    core = helpers.core()
+    ball = _ball(scene)  # no animation: every frame is the same surface
+    surfaces = scanimation.animated_surfaces(scene, ball, [1, 2, 3])
+    assert scanimation.all_alike(surfaces)
+    moved = core.Mesh(np.asarray(surfaces[0].vertices) + 0.1, np.asarray(surfaces[0].triangles))
+    assert not scanimation.all_alike([surfaces[0], moved])
+    assert bpy.ops.planar_sections.scanimation(frame_start=1, frame_end=3, frames=3,
+                                               slices=2) == {'FINISHED'}  # built, with a warning
+

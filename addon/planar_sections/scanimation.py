@@ -110,6 +110,15 @@ def object_surfaces(objects):
     return [_core_mesh(obj, depsgraph, f"object {i + 1}") for i, obj in enumerate(objects)]
 
 
+def all_alike(meshes):
+    """True when every surface is the first one (nothing moves: the object is not animated
+    over the range)."""
+    first = meshes[0]
+    return all(m.num_vertices == first.num_vertices and m.num_triangles == first.num_triangles
+               and np.array_equal(np.asarray(m.vertices), np.asarray(first.vertices))
+               for m in meshes[1:])
+
+
 def union_bounds(meshes):
     lows, highs = zip(*(m.bounds() for m in meshes))
     return np.min(lows, axis=0), np.max(highs, axis=0)

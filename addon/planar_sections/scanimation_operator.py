@@ -116,6 +116,10 @@ class PLANAR_SECTIONS_OT_scanimation(_SectionOperator, bpy.types.Operator):
         if empty:
             message += f" ({empty} empty: the surface does not reach there)"
         self.report({'INFO'}, message)
+        if n > 1 and scanimation.all_alike(surfaces):
+            self.report({'WARNING'}, "All frames are the same shape: is the object animated over "
+                                     f"frames {self.frame_start}–{self.frame_end}?"
+                        if self.source == 'ANIMATION' else "All the objects are the same shape")
         return {'FINISHED'}
 
 
