@@ -49,6 +49,7 @@ add_library(planar_sections_core STATIC
   # scenes (issue 6, thesis Chapter 7)
   src/scenes/scanimation.cpp
   src/scenes/silhouette.cpp
+  src/scenes/polypostor_planes.cpp
 )
 target_include_directories(planar_sections_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Clipper (Debian's libpolyclipping-dev) for polygon booleans and offsets: slits, kerf.
@@ -96,6 +97,7 @@ if(PS_BUILD_TESTS)
     # scenes (issue 6)
     tests/scenes/test_scanimation.cpp
     tests/scenes/test_silhouette.cpp
+    tests/scenes/test_polypostor_planes.cpp
   )
   target_link_libraries(planar_sections_tests PRIVATE planar_sections_core GTest::gtest GTest::gtest_main)
   target_compile_definitions(planar_sections_tests PRIVATE

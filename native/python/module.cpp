@@ -24,6 +24,7 @@
 // minimal sections (issue 3)
 #include "planar_sections/plane_space/minimal_sections.hpp"
 #include "planar_sections/scenes/scanimation.hpp"
+#include "planar_sections/scenes/polypostor_planes.hpp"
 #include "planar_sections/scenes/silhouette.hpp"  // poly-postors (issue 6)
 #include "planar_sections/assembly/stability.hpp"
 #include "planar_sections/sheets/nest_parts.hpp"
@@ -941,6 +942,79 @@ void bind_silhouettes(py::module_& m) {
 }  // namespace
 // ---- end silhouettes ------------------------------------------------------------------------
 
+// ---- Poly-postor planes (issue 6: thesis 7.6) -----------------------------------------------
+// docs/python-api.md "Poly-postors". Kept in one function.
+namespace {
+
+void bind_polypostor_planes(py::module_& m) {
+  py::class_<PolypostorSearchStep>(m, "PolypostorSearchStep")
+      .def_readonly("planes", &PolypostorSearchStep::planes)
+      .def_readonly("mean_iou", &PolypostorSearchStep::mean_iou)
+      .def_readonly("step", &PolypostorSearchStep::step)
+      .def_readonly("depth", &PolypostorSearchStep::depth);
+  py::class_<PolypostorPlanes>(m, "PolypostorPlanes")
+      .def_readonly("planes", &PolypostorPlanes::planes)
+      .def_readonly("sources", &PolypostorPlanes::sources)
+      .def_readonly("depth", &PolypostorPlanes::depth)
+      .def_readonly("mean_iou", &PolypostorPlanes::mean_iou)
+      .def_readonly("history", &PolypostorPlanes::history)
+      .def_readonly("mps", &PolypostorPlanes::mps);
+  auto options_of = [](const std::string& mode, double threshold, int count, double tolerance,
+                       int max_planes, py::object depth, int layer_resolution,
+                       int view_resolution, py::object views) {
+    PolypostorPlaneOptions o;
+    if (mode == "THRESHOLD") o.mode = PolypostorPlaneMode::Threshold;
+    else if (mode == "COUNT") o.mode = PolypostorPlaneMode::Count;
+    else if (mode == "TOLERANCE") o.mode = PolypostorPlaneMode::Tolerance;
+    else throw py::value_error("unknown plane mode '" + mode + "' (THRESHOLD, COUNT or TOLERANCE)");
+    o.threshold = threshold;
+    o.count = count;
+    o.tolerance = tolerance;
+    o.max_planes = max_planes;
+    if (!depth.is_none()) o.depth = depth.cast<double>();
+    o.layer_resolution = layer_resolution;
+    o.view_resolution = view_resolution;
+    if (!views.is_none()) {
+      auto a = checked<double>(views, "views", 3);
+      for (py::ssize_t i = 0; i < a.shape(0); ++i)
+        o.views.emplace_back(a.data()[3 * i], a.data()[3 * i + 1], a.data()[3 * i + 2]);
+    }
+    return o;
+  };
+  m.def("choose_polypostor_planes",
+        [options_of](const Mesh& mesh, const std::string& mode, double threshold, int count,
+                     double tolerance, int max_planes, py::object depth, int layer_resolution,
+                     int view_resolution, py::object views) {
+          const PolypostorPlaneOptions o = options_of(mode, threshold, count, tolerance, max_planes,
+                                                      depth, layer_resolution, view_resolution, views);
+          py::gil_scoped_release release;
+          return choose_polypostor_planes(mesh, o);
+        },
+        py::arg("mesh"), py::kw_only(), py::arg("mode") = "TOLERANCE", py::arg("threshold") = 1.0,
+        py::arg("count") = 5, py::arg("tolerance") = 0.85, py::arg("max_planes") = 12,
+        py::arg("depth") = py::none(), py::arg("layer_resolution") = 96,
+        py::arg("view_resolution") = 80, py::arg("views") = py::none(),
+        "A poly-postor's planes (thesis 7.6): MPS by threshold or count, or grown below the "
+        "threshold (then parallel and bisector planes) until the mean silhouette IoU reaches the "
+        "tolerance. depth: fixed slab half-depth (inf = whole model), None = chosen.");
+  m.def("best_polypostor_depth",
+        [options_of](const Mesh& mesh, const std::vector<Plane>& planes,
+                     const std::vector<double>& depths, int layer_resolution, int view_resolution,
+                     py::object views) {
+          const PolypostorPlaneOptions o = options_of("TOLERANCE", 1.0, 5, 0.85, 12, py::none(),
+                                                      layer_resolution, view_resolution, views);
+          py::gil_scoped_release release;
+          return best_polypostor_depth(mesh, planes, depths, o);
+        },
+        py::arg("mesh"), py::arg("planes"), py::arg("depths"), py::kw_only(),
+        py::arg("layer_resolution") = 96, py::arg("view_resolution") = 80,
+        py::arg("views") = py::none(),
+        "(depth, mean IoU) of the depth whose poly-postor of the planes matches best.");
+}
+
+}  // namespace
+// ---- end poly-postor planes -----------------------------------------------------------------
+
 PYBIND11_MODULE(_core, m) {
   m.doc() = "Planar Sections core: plane-mesh slicing into planar sections (C++).";
   m.attr("__version__") = "0.1.0";
@@ -1137,4 +1211,5 @@ PYBIND11_MODULE(_core, m) {
   bind_mps(m);       // issue 3: automatic minimal planar sections (thesis Chapter 4)
   bind_scanimation(m);  // issue 6: scanimations (thesis 7.4)
   bind_silhouettes(m);  // issue 6: poly-postor silhouettes (thesis 7.6)
+  bind_polypostor_planes(m);  // issue 6: poly-postor plane choice (thesis 7.6)
 }
