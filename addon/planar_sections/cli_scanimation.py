@@ -99,11 +99,12 @@ def _load_frames(args):
     selected (renamed so that name order is the given order). Returns operator options."""
     import bpy
     from planar_sections import cli
+    from planar_sections.operators import _select_only
 
     models = [os.path.abspath(m) for m in args.models]
     if models[0].lower().endswith(".blend"):
         source = cli._load_blend(models[0], args.object)
-        cli_select(bpy.context, [source])
+        _select_only(bpy.context, [source])
         start, end = args.frames
         return dict(source='ANIMATION', frame_start=start, frame_end=end, frames=args.n or 0)
     objects = []
@@ -111,16 +112,8 @@ def _load_frames(args):
         obj = cli._load_mesh_file(model, args.up, reset=index == 0)
         obj.name = f"Frame {index + 1:03d} {os.path.splitext(os.path.basename(model))[0]}"
         objects.append(obj)
-    cli_select(bpy.context, objects)
+    _select_only(bpy.context, objects)
     return dict(source='OBJECTS')
-
-
-def cli_select(context, objects):
-    for obj in context.selected_objects:
-        obj.select_set(False)
-    for obj in objects:
-        obj.select_set(True)
-    context.view_layer.objects.active = objects[0]
 
 
 def run(args, out):
