@@ -64,7 +64,7 @@ def _load_mesh_file(path, up="Z", reset=True):
     empty scene unless ``reset`` is False (then added to the current one)."""
     import numpy as np
     import bpy
-    from planar_sections import mesh_transfer, native_module
+    from planar_sections import mesh_transfer
     from planar_sections.cli_args import CliError
 
     if reset:
@@ -117,12 +117,13 @@ def _load_blend(path, object_name):
     return obj
 
 
-def _slice(args, out):
+def load_model(args):
+    """(absolute path, object) of the command's MODEL (a mesh file turned by --up, or the
+    --object of a .blend) in a fresh scene, selected and active."""
     import bpy
-    from planar_sections import operators, report
     from planar_sections.cli_args import CliError
+    from planar_sections.operators import _select_only
 
-    started = time.perf_counter()
     model = os.path.abspath(args.model)
     if not os.path.isfile(model):
         raise CliError(f"model file not found: {args.model}")
@@ -130,10 +131,17 @@ def _slice(args, out):
         source = _load_blend(model, args.object)
     else:
         source = _load_mesh_file(model, args.up)
-    for obj in bpy.context.selected_objects:
-        obj.select_set(False)
-    source.select_set(True)
-    bpy.context.view_layer.objects.active = source
+    _select_only(bpy.context, [source])
+    return model, source
+
+
+def _slice(args, out):
+    import bpy
+    from planar_sections import operators, report
+    from planar_sections.cli_args import CliError
+
+    started = time.perf_counter()
+    model, source = load_model(args)
     load_s = time.perf_counter() - started
 
     options = dict(style=args.style.upper(), axis=args.axis, thickness=args.thickness)

@@ -196,17 +196,7 @@ def run(args, out):
         return cli._slice(args, out)
 
     started = time.perf_counter()
-    model = os.path.abspath(args.model)
-    if not os.path.isfile(model):
-        raise CliError(f"model file not found: {args.model}")
-    if model.lower().endswith(".blend"):
-        source = cli._load_blend(model, args.object)
-    else:
-        source = cli._load_mesh_file(model, args.up)
-    for obj in bpy.context.selected_objects:
-        obj.select_set(False)
-    source.select_set(True)
-    bpy.context.view_layer.objects.active = source
+    model, source = cli.load_model(args)
     load_s = time.perf_counter() - started
 
     thickness = args.thickness

@@ -67,7 +67,7 @@ def add_parser(commands, positive_float, positive_int, non_negative_float):
 
 
 def _check(args):
-    from planar_sections.cli_args import CliError, check_model
+    from planar_sections.cli_args import check_model
 
     check_model(args)
 
@@ -106,22 +106,12 @@ def render_crowd_preview(path, scene, camera, hide, size=PREVIEW_SIZE, samples=8
 
 def run(args, out):
     import bpy
-    from planar_sections import cli, polypostor, polypostor_operator, report
+    from planar_sections import cli, polypostor_operator, report
     from planar_sections.cli_args import CliError
 
     _check(args)
     started = time.perf_counter()
-    model = os.path.abspath(args.model)
-    if not os.path.isfile(model):
-        raise CliError(f"model file not found: {args.model}")
-    if model.lower().endswith(".blend"):
-        source = cli._load_blend(model, args.object)
-    else:
-        source = cli._load_mesh_file(model, args.up)
-    for obj in bpy.context.selected_objects:
-        obj.select_set(False)
-    source.select_set(True)
-    bpy.context.view_layer.objects.active = source
+    model, source = cli.load_model(args)
     load_s = time.perf_counter() - started
 
     out_dir = os.path.abspath(args.out)

@@ -26,7 +26,7 @@ import bpy
 import numpy as np
 from mathutils import Matrix, Vector
 
-from . import cycles_render, mesh_transfer, section_objects
+from . import cycles_render, section_objects
 
 POLYPOSTOR_KEY = "ps_polypostor"
 CROWD_KEY = "ps_crowd"
