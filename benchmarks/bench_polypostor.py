@@ -63,7 +63,6 @@ def _render(scene, engine, size, path):
 def main():
     args = _args()
     import bpy
-    import numpy as np
 
     import planar_sections
     from planar_sections import cli, polypostor, polypostor_operator

@@ -2,7 +2,6 @@
 """bin/planar-sections, run as a subprocess: valid reports, one-line errors."""
 
 import json
-import math
 import os
 
 import bpy

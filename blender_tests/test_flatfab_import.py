@@ -4,7 +4,6 @@ section objects, checked against values this test computes on its own from the f
 (its own Bézier evaluation and shoelace area, its own axis conversion)."""
 
 import glob
-import math
 import os
 
 import bpy

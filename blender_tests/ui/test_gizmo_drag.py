@@ -378,7 +378,6 @@ def dial_drag(core, gizmos, section_name, source_name, index, turn_deg, ctrl, ex
     source = bpy.data.objects[source_name]
     after = section.matrix_world.copy()
     new_normal = after.col[2].xyz.normalized()
-    turned = math.degrees(normal.angle(new_normal))
     # Turned about `axis` by +turn (counter-clockwise about the dial's Z, like the mouse).
     signed = math.degrees(math.atan2(normal.cross(new_normal).dot(axis), normal.dot(new_normal)))
     check(f"{label}: origin unchanged", (after.translation - start.translation).length < 1e-6,
