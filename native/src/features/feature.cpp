@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "../plane_space/scan_golden_minimum.hpp"
+
 namespace planar_sections {
 
 const char* feature_type_name(FeatureType type) {
@@ -95,27 +97,10 @@ double spindle_distance(const Feature& f, const SpacePlane& bin) {
     return angle(n, bin.normal) + std::abs(n.dot(p) - bin.d);
   };
   const double psi0 = std::atan2(bin.normal.dot(v), bin.normal.dot(u));
-  double best_psi = psi0, best_val = eval(psi0);
-  const double half = std::min(0.5 * M_PI, best_val);
-  if (half <= 0.0) return best_val;
-  const int n = 16;
-  for (int i = 0; i <= n; ++i) {
-    const double psi = psi0 - half + 2.0 * half * i / n;
-    const double val = eval(psi);
-    if (val < best_val) best_val = val, best_psi = psi;
-  }
-  double lo = best_psi - 2.0 * half / n, hi = best_psi + 2.0 * half / n;
-  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-  double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
-  double f1 = eval(x1), f2 = eval(x2);
-  for (int it = 0; it < 30; ++it) {
-    if (f1 < f2) {
-      hi = x2, x2 = x1, f2 = f1, x1 = hi - g * (hi - lo), f1 = eval(x1);
-    } else {
-      lo = x1, x1 = x2, f1 = f2, x2 = lo + g * (hi - lo), f2 = eval(x2);
-    }
-  }
-  return std::min({best_val, f1, f2});
+  const double at_psi0 = eval(psi0);
+  const double half = std::min(0.5 * M_PI, at_psi0);
+  if (half <= 0.0) return at_psi0;
+  return scan_golden_minimum(eval, psi0 - half, psi0 + half, 16, 30, psi0, at_psi0).second;
 }
 
 }  // namespace

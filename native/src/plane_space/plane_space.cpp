@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "planar_sections/errors.hpp"
+#include "scan_golden_minimum.hpp"
 
 namespace planar_sections {
 
@@ -16,27 +17,7 @@ constexpr double kDeg = M_PI / 180.0;
 // sample (g is unimodal there; see SpindleDirection).
 template <typename G>
 std::pair<double, double> minimise(const G& g, double h) {
-  const int n = 8;
-  double best_x = -h, best = g(-h);
-  for (int i = 1; i <= n; ++i) {
-    const double x = -h + 2.0 * h * i / n;
-    const double v = g(x);
-    if (v < best) best = v, best_x = x;
-  }
-  double lo = best_x - 2.0 * h / n, hi = best_x + 2.0 * h / n;
-  const double gr = 0.5 * (std::sqrt(5.0) - 1.0);
-  double x1 = hi - gr * (hi - lo), x2 = lo + gr * (hi - lo);
-  double f1 = g(x1), f2 = g(x2);
-  for (int it = 0; it < 32; ++it) {
-    if (f1 < f2) {
-      hi = x2, x2 = x1, f2 = f1, x1 = hi - gr * (hi - lo), f1 = g(x1);
-    } else {
-      lo = x1, x1 = x2, f1 = f2, x2 = lo + gr * (hi - lo), f2 = g(x2);
-    }
-  }
-  if (f1 < best) best = f1, best_x = x1;
-  if (f2 < best) best = f2, best_x = x2;
-  return {best_x, best};
+  return scan_golden_minimum(g, -h, h, 8, 32, -h, g(-h));
 }
 
 // Eq. 4.1 between a spindle and every d of one bin direction n_b, in O(1) per d after two 1D
