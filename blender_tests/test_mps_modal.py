@@ -34,7 +34,7 @@ class StandIn:
         for name, value in settings.items():
             setattr(self, name, value)
         self.reports = []
-        for method in ("core_options", "start_job", "build", "finish_job", "modal",
+        for method in ("core_options", "start_job", "build", "finish_job", "guarded", "modal",
                        "_show_progress", "_end_modal"):
             setattr(self, method, getattr(cls, method).__get__(self))
 

@@ -16,7 +16,6 @@ builds the sections at once; ``invoke()`` (a click, F3) runs the core on a worke
 
 import threading
 import time
-import traceback
 
 import bpy
 import numpy as np
@@ -446,7 +445,8 @@ class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.O
         """Builds the sections of a finished MpsJob (the modal path's end), with execute()'s
         error handling: readable reports, {'CANCELLED'} and the scene untouched on failure."""
         core = native_module.core
-        try:
+
+        def build():
             if job.error is not None:
                 if job.cancelled:
                     self.report({'WARNING'}, "Generate Minimal Sections cancelled")
@@ -460,12 +460,8 @@ class PLANAR_SECTIONS_OT_generate_minimal_sections(_SectionOperator, bpy.types.O
                 raise ValueError(f"'{self._source_name}' was removed during the run")
             slicer, mesh = slicer_cache.get(source, context.evaluated_depsgraph_get())
             return self.build(context, source, slicer, mesh, job.result, job.seconds)
-        except (slicer_cache.SourceError, ValueError, TypeError) as exc:
-            self.report({'ERROR'}, str(exc))
-        except Exception as exc:  # a bug: keep the trace in the console for the report
-            traceback.print_exc()
-            self.report({'ERROR'}, f"Planar Sections failed: {exc}")
-        return {'CANCELLED'}
+
+        return self.guarded(build)
 
     def _show_progress(self, context, job):
         if job.elapsed < PROGRESS_AFTER_S:

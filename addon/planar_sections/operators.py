@@ -103,8 +103,13 @@ class _SectionOperator:
     bl_options = {'REGISTER', 'UNDO'}
 
     def execute(self, context):
+        return self.guarded(lambda: self.run(context))
+
+    def guarded(self, work):
+        """work()'s result, or {'CANCELLED'} with its error reported (a readable message for
+        bad input, the trace in the console for a bug)."""
         try:
-            return self.run(context)
+            return work()
         except (slicer_cache.SourceError, ValueError, TypeError) as exc:
             self.report({'ERROR'}, str(exc))
         except Exception as exc:  # a bug: keep the trace in the console for the report
