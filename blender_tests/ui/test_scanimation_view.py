@@ -29,16 +29,8 @@ N, M = 3, 4
 
 
 def screenshot(name):
-    window, area, region = view()
-    path = os.path.join(ARGS.out, name)
-    with bpy.context.temp_override(window=window, screen=window.screen, area=area, region=region):
-        bpy.ops.screen.screenshot_area(filepath=path)
-    image = bpy.data.images.load(path)
-    width, height = image.size
-    pixels = np.empty(width * height * 4, dtype=np.float32)
-    image.pixels.foreach_get(pixels)
-    bpy.data.images.remove(image)
-    return pixels.reshape(height, width, 4)[..., :3]
+    """The 3D view alone (RGB), as the artist sees it."""
+    return ui_harness.screenshot(name, area_only=True)[..., :3]
 
 
 def steps():

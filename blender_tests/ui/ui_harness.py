@@ -78,17 +78,27 @@ def view():
     return window, area, region
 
 
-def red_pixels(name):
-    """Screenshot OUTDIR/name of the window and count its clearly red pixels."""
+def screenshot(name, area_only=False):
+    """Screenshot OUTDIR/name of the window (or only the largest 3D view): its RGBA pixels,
+    (height, width, 4) float, row 0 at the bottom."""
     window, area, region = view()
     path = os.path.join(ARGS.out, name)
     with bpy.context.temp_override(window=window, screen=window.screen, area=area, region=region):
-        bpy.ops.screen.screenshot(filepath=path)
+        if area_only:
+            bpy.ops.screen.screenshot_area(filepath=path)
+        else:
+            bpy.ops.screen.screenshot(filepath=path)
     image = bpy.data.images.load(path)
-    px = np.empty(image.size[0] * image.size[1] * 4, dtype=np.float32)
+    width, height = image.size
+    px = np.empty(width * height * 4, dtype=np.float32)
     image.pixels.foreach_get(px)
-    px = px.reshape(-1, 4)
     bpy.data.images.remove(image)
+    return px.reshape(height, width, 4)
+
+
+def red_pixels(name):
+    """Screenshot OUTDIR/name of the window and count its clearly red pixels."""
+    px = screenshot(name).reshape(-1, 4)
     return int(np.count_nonzero((px[:, 0] > 0.8) & (px[:, 1] < 0.25) & (px[:, 2] < 0.25)))
 
 
