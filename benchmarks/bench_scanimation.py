@@ -83,11 +83,9 @@ def overview(result, path, size=(480, 300), samples=32):
     low = Vector([min(c[i] for c in corners) for i in range(3)])
     high = Vector([max(c[i] for c in corners) for i in range(3)])
     center, radius = (low + high) / 2, (high - low).length / 2
-    data = bpy.data.cameras.new("Overview camera")
-    camera = bpy.data.objects.new("Overview camera", data)
-    direction = Vector((-1.2, 1.4, 1.0)).normalized()
-    camera.location = center + direction * radius * 3.6
-    camera.rotation_euler = (-direction).to_track_quat('-Z', 'Y').to_euler()
+    from planar_sections.camera_rig import camera_looking_at
+
+    camera = camera_looking_at("Overview camera", center, (-1.2, 1.4, 1.0), radius * 3.6)
     scene.collection.objects.link(camera)
     previous = scene.camera, scene.render.resolution_x, scene.render.resolution_y, scene.cycles.samples
     try:

@@ -45,6 +45,7 @@ def pixels(path, size=None):
 
 def main():
     from planar_sections import cycles_render, polypostor
+    from planar_sections.camera_rig import camera_looking_at
 
     folder, out = sys.argv[sys.argv.index("--") + 1:][:2]
     bpy.ops.wm.open_mainfile(filepath=os.path.join(folder, "polypostor.blend"))
@@ -58,12 +59,8 @@ def main():
     corners = [model.matrix_world @ Vector(c) for c in model.bound_box]
     center = sum(corners, Vector()) / 8
     radius = max((c - center).length for c in corners)
-    data = bpy.data.cameras.new("Docs camera")
-    camera = bpy.data.objects.new("Docs camera", data)
+    camera = camera_looking_at("Docs camera", center, (0.8, -1.0, 0.45), radius * 3.2)
     scene.collection.objects.link(camera)
-    direction = Vector((0.8, -1.0, 0.45)).normalized()
-    camera.location = center + direction * radius * 3.2
-    camera.rotation_euler = (-direction).to_track_quat('-Z', 'Y').to_euler()
     temporary = os.path.join(folder, "docs")
     os.makedirs(temporary, exist_ok=True)
     render(scene, [model], os.path.join(temporary, "model.png"), camera)

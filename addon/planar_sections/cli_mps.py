@@ -127,6 +127,7 @@ def render_preview(path, sections, size=(480, 360), samples=16, colours=False):
     import numpy as np
     from mathutils import Vector
     from planar_sections import cycles_render
+    from planar_sections.camera_rig import camera_looking_at
 
     scene = bpy.context.scene
     painted = []
@@ -149,12 +150,8 @@ def render_preview(path, sections, size=(480, 360), samples=16, colours=False):
     corners = np.array([(o.matrix_world @ Vector(c))[:] for o in sections for c in o.bound_box])
     low, high = corners.min(axis=0), corners.max(axis=0)
     center, radius = (low + high) / 2.0, float(np.linalg.norm(high - low)) / 2.0 or 1.0
-    camera_data = bpy.data.cameras.new("Preview camera")
-    camera_data.lens = 50.0
-    camera = bpy.data.objects.new("Preview camera", camera_data)
     direction = Vector((1.0, -1.4, 0.9)).normalized()
-    camera.location = Vector(center.tolist()) + direction * radius * 3.2
-    camera.rotation_euler = (-direction).to_track_quat('-Z', 'Y').to_euler()
+    camera = camera_looking_at("Preview camera", center.tolist(), direction, radius * 3.2, lens=50.0)
     sun_data = bpy.data.lights.new("Preview sun", 'SUN')
     sun_data.energy = 3.0
     sun = bpy.data.objects.new("Preview sun", sun_data)

@@ -26,7 +26,7 @@ import bpy
 import numpy as np
 from mathutils import Matrix, Vector
 
-from . import cycles_render, section_objects
+from . import camera_rig, cycles_render, section_objects
 
 POLYPOSTOR_KEY = "ps_polypostor"
 CROWD_KEY = "ps_crowd"
@@ -417,13 +417,9 @@ def crowd_camera(scene, crowd, collection=None):
     low, high = corners.min(axis=0), corners.max(axis=0)
     center = (low + high) / 2.0
     size = float(max(high[0] - low[0], high[1] - low[1], 1e-3))
-    data = bpy.data.cameras.new("Crowd Camera")
-    data.lens = 35.0
-    camera = bpy.data.objects.new("Crowd Camera", data)
-    direction = Vector((0.15, -1.0, 0.55)).normalized()
-    camera.location = Vector(center.tolist()) + direction * size * 1.2
-    camera.rotation_euler = (-direction).to_track_quat('-Z', 'Y').to_euler()
-    data.clip_end = max(100.0, size * 10.0)
+    camera = camera_rig.camera_looking_at("Crowd Camera", center.tolist(), (0.15, -1.0, 0.55),
+                                          size * 1.2, lens=35.0)
+    camera.data.clip_end = max(100.0, size * 10.0)
     (collection or scene.collection).objects.link(camera)
     return camera
 
