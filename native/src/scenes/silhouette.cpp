@@ -134,23 +134,36 @@ MaskFrame view_frame(const Vertices& points, const Eigen::Vector3d& toward_viewe
   return square_frame(points, AllRows{points.rows()}, center, x, y, resolution, margin);
 }
 
+namespace {
+
+/// Vertex positions in pixel index space (pixel (r, c) has its centre at (c, r)) and their
+/// depth along the frame's normal: columns u, v, z.
+Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> pixel_space(const Mesh& mesh,
+                                                                       const MaskFrame& frame) {
+  const Eigen::Vector3d n = frame.normal();
+  const double inv = 1.0 / frame.pixel_size;
+  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> uvz(mesh.vertices.rows(), 3);
+  for (Eigen::Index i = 0; i < mesh.vertices.rows(); ++i) {
+    const Eigen::Vector3d q = mesh.vertices.row(i).transpose() - frame.origin;
+    uvz(i, 0) = q.dot(frame.x_axis) * inv - 0.5;
+    uvz(i, 1) = q.dot(frame.y_axis) * inv - 0.5;
+    uvz(i, 2) = q.dot(n);
+  }
+  return uvz;
+}
+
+}  // namespace
+
 Mask rasterize_silhouette(const Mesh& mesh, const MaskFrame& frame) {
   validate_mesh(mesh);
   validate_frame(frame);
   Mask mask = Mask::Zero(frame.height, frame.width);
-  const double inv = 1.0 / frame.pixel_size;
-  // Vertex positions in pixel index space: pixel (r, c) has its centre at (c, r).
-  Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor> uv(mesh.vertices.rows(), 2);
-  for (Eigen::Index i = 0; i < mesh.vertices.rows(); ++i) {
-    const Eigen::Vector3d q = mesh.vertices.row(i).transpose() - frame.origin;
-    uv(i, 0) = q.dot(frame.x_axis) * inv - 0.5;
-    uv(i, 1) = q.dot(frame.y_axis) * inv - 0.5;
-  }
+  const auto uvz = pixel_space(mesh, frame);
   const int w = frame.width, h = frame.height;
   for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
-    Eigen::Vector2d a = uv.row(mesh.triangles(t, 0)).transpose();
-    Eigen::Vector2d b = uv.row(mesh.triangles(t, 1)).transpose();
-    Eigen::Vector2d c = uv.row(mesh.triangles(t, 2)).transpose();
+    Eigen::Vector2d a = uvz.row(mesh.triangles(t, 0)).head<2>().transpose();
+    Eigen::Vector2d b = uvz.row(mesh.triangles(t, 1)).head<2>().transpose();
+    Eigen::Vector2d c = uvz.row(mesh.triangles(t, 2)).head<2>().transpose();
     double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
     if (!(std::abs(area) > 1e-14)) continue;  // edge-on or degenerate
     if (area < 0.0) {
@@ -188,15 +201,7 @@ Mask rasterize_slab_silhouette(const Mesh& mesh, const MaskFrame& frame, double 
   validate_mesh(mesh);
   validate_frame(frame);
   const int w = frame.width, h = frame.height;
-  const Eigen::Vector3d n = frame.normal();
-  const double inv = 1.0 / frame.pixel_size;
-  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> uvz(mesh.vertices.rows(), 3);
-  for (Eigen::Index i = 0; i < mesh.vertices.rows(); ++i) {
-    const Eigen::Vector3d q = mesh.vertices.row(i).transpose() - frame.origin;
-    uvz(i, 0) = q.dot(frame.x_axis) * inv - 0.5;
-    uvz(i, 1) = q.dot(frame.y_axis) * inv - 0.5;
-    uvz(i, 2) = q.dot(n);
-  }
+  const auto uvz = pixel_space(mesh, frame);
   // Surface crossings (depths along the normal) of every pixel centre's line.
   std::vector<std::vector<float>> crossings(static_cast<size_t>(w) * static_cast<size_t>(h));
   for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t) {
